@@ -1,0 +1,14 @@
+"""Where things live: one place for every path the launcher uses."""
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[2]
+BUILD = REPO / "build"
+CMAKE_BUILD = BUILD / "cmake"
+FOAM_SRC = BUILD / "deps" / "openfoam-src"     # Debian source package, prepared (DESIGN 3.1)
+FOAM_USER = BUILD / "openfoam"                 # FOAM_USER_APPBIN/LIBBIN for our applications
+VENV = REPO / ".venv"
+DECKS = REPO / "liggghts_input"
+CASES = REPO / "openfoam_case"
+RUNS = BUILD / "runs"                          # default output folders of `run`
+DEM_DRIVER = CMAKE_BUILD / "coupling" / "filtration-dem"
+PLUGIN = CMAKE_BUILD / "src" / "liggghts" / "libfiltration_liggghts.so"
