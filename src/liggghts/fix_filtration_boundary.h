@@ -1,0 +1,34 @@
+/* fix ID group filtration/boundary DIM LO HI
+
+   Inlet and outlet of a flow domain: particles whose centre has passed the plane DIM = LO
+   (back through the inlet) or DIM = HI (out through the outlet) vanish and are counted, so no
+   particle is ever silently lost. Removal happens on re-neighbouring steps (pre_exchange),
+   before LIGGGHTS would lose them at a fixed box face; place LO and HI at or inside the box.
+
+   Global vector (f_ID[1], f_ID[2]): cumulative count removed through LO (inlet), HI (outlet).
+   Example: fix out all filtration/boundary x 0.0 2.0e-4
+*/
+#ifndef FILTRATION_FIX_BOUNDARY_H
+#define FILTRATION_FIX_BOUNDARY_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixFiltrationBoundary : public Fix
+{
+public:
+  FixFiltrationBoundary(class LAMMPS *lmp, int narg, char **arg);
+  int setmask();
+  void pre_exchange();
+  double compute_vector(int n);
+
+private:
+  int dim;
+  double lo, hi;
+  double removed[2];  // global counts through lo, hi
+};
+
+}  // namespace LAMMPS_NS
+
+#endif
