@@ -1,0 +1,9 @@
+# Coupling layer. So far: the LIGGGHTS host shared by the DEM driver and the coupled solver.
+add_library(filtration_dem_host SHARED dem_host.cpp)
+target_include_directories(filtration_dem_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(filtration_dem_host PRIVATE ${FILTRATION_WARNINGS})
+target_link_libraries(filtration_dem_host PUBLIC filtration_liggghts)
+
+add_executable(filtration-dem dem_driver.cpp)
+target_compile_options(filtration-dem PRIVATE ${FILTRATION_WARNINGS})
+target_link_libraries(filtration-dem PRIVATE filtration_dem_host)

@@ -1,0 +1,6 @@
+# C++ unit tests (GoogleTest from Debian's googletest/libgtest-dev), run by ctest; pytest calls ctest.
+find_package(GTest REQUIRED)
+add_executable(test_dem_host test_dem_host.cpp)
+target_compile_options(test_dem_host PRIVATE ${FILTRATION_WARNINGS})
+target_link_libraries(test_dem_host PRIVATE filtration_dem_host GTest::gtest)
+add_test(NAME dem_host COMMAND test_dem_host)
