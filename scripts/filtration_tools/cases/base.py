@@ -1,0 +1,63 @@
+"""What every scene provides, and the shared way to run the DEM driver under MPI."""
+import os
+import shutil
+import subprocess
+from dataclasses import dataclass
+from typing import Callable, Dict, List
+
+from ..params import Param, UsageError
+from ..paths import DECKS, DEM_DRIVER
+
+
+@dataclass(frozen=True)
+class Case:
+    name: str
+    summary: str
+    parameters: List[Param]
+    # derive(values) -> effective parameters (inputs plus derived, SI); raises UsageError
+    derive: Callable[[Dict], Dict]
+    # execute(effective, out_dir, launch) -> scene outputs for results.json
+    execute: Callable[[Dict, str, "Launch"], Dict]
+
+
+@dataclass(frozen=True)
+class Launch:
+    np: int = 1
+    hostfile: str = ""
+
+    def mpi_prefix(self):
+        if self.np <= 1 and not self.hostfile:
+            return []
+        cmd = [shutil.which("mpirun") or "mpirun", "-np", str(self.np)]
+        if os.geteuid() == 0:
+            cmd.append("--allow-run-as-root")
+        if self.hostfile:
+            if not os.path.isfile(self.hostfile):
+                raise UsageError(f"--hostfile '{self.hostfile}' does not exist")
+            cmd += ["--hostfile", self.hostfile]
+        return cmd
+
+
+class RunFailed(Exception):
+    """A solver run that stopped with an error; the message carries the solver's own words."""
+
+
+def run_dem(deck, variables, report, out_dir, launch):
+    """Run liggghts_input/in.<deck> through the DEM driver; return the reported deck variables."""
+    import json
+
+    deck_path = DECKS / f"in.{deck}"
+    report_file = os.path.join(out_dir, "dem_report.json")
+    cmd = launch.mpi_prefix() + [str(DEM_DRIVER), "-in", str(deck_path),
+                                 "-log", os.path.join(out_dir, "log.liggghts"),
+                                 "-report", ",".join(report), "-results", report_file]
+    for key, value in variables.items():
+        cmd += ["-var", key, repr(value) if isinstance(value, float) else str(value)]
+    with open(os.path.join(out_dir, "stdout.log"), "w") as log:
+        res = subprocess.run(cmd, cwd=out_dir, stdout=log, stderr=subprocess.STDOUT)
+    if res.returncode != 0 or not os.path.exists(report_file):
+        with open(os.path.join(out_dir, "stdout.log")) as f:
+            errors = [l.rstrip() for l in f if "ERROR" in l] or ["(no ERROR line; see stdout.log)"]
+        raise RunFailed(f"LIGGGHTS stopped (exit {res.returncode}): " + " | ".join(errors[:3]))
+    with open(report_file) as f:
+        return json.load(f)

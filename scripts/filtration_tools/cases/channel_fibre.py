@@ -1,0 +1,99 @@
+"""channelFibre: DEM-only scene. Particles on straight paths through a channel past one fibre.
+
+No fluid: every particle moves at U towards a cylindrical fibre (axis z) and is captured on
+touch (impulse contact + capture model of the plugin) or leaves through the outlet. The captured
+fraction then has an exact geometric value (references.straight_line_capture_fraction), which
+makes this the end-to-end check of the plugin, the DEM driver and the launcher.
+"""
+import math
+
+from .. import references
+from ..params import Param, UsageError, fraction, positive
+from .base import Case, run_dem
+
+PARAMETERS = [
+    positive("fibre_diameter", 1.0e-4, "m", "fibre diameter d_f"),
+    positive("particle_diameter", 1.0e-5, "m", "particle diameter d_p"),
+    positive("channel_width", 1.0e-3, "m", "channel width H (walls at y = +-H/2)"),
+    positive("channel_length", 1.0e-3, "m", "channel length L (inlet x = 0, outlet x = L)"),
+    positive("depth", 1.0e-4, "m", "periodic depth along the fibre axis"),
+    Param("fibre_position", 0.6, "1", "fibre axis at x = fibre_position * L", lo=0.0, hi=1.0,
+          lo_open=True, hi_open=True),
+    positive("U", 0.01, "m/s", "particle speed (along x)"),
+    positive("rho_p", 2500.0, "kg/m^3", "particle density"),
+    Param("n_particles", 2000, "1", "particles released", lo=1),
+    fraction("E_pw", 0.0, "elasticity of particle-wall impacts (Eq. 16)"),
+    fraction("E_pp", 0.0, "elasticity of particle-particle impacts (Eq. 20)"),
+    Param("collisions", True, "-", "particle-particle contacts on (deposits capture newcomers)"),
+    Param("step_fraction", 0.1, "1", "distance moved per step, in particle radii", lo=0.0, hi=1.0,
+          lo_open=True),
+    Param("seed", 1, "1", "random seed of the release positions", lo=0),
+]
+
+REPORT = ["injected", "captured", "escaped", "through_inlet", "in_domain_mobile"]
+
+
+def next_prime(n):
+    """LIGGGHTS demands prime seeds above 10000."""
+    def is_prime(k):
+        return k > 1 and all(k % d for d in range(2, int(math.isqrt(k)) + 1))
+    while not is_prime(n):
+        n += 1
+    return n
+
+
+def derive(v):
+    a, r_p = 0.5 * v["fibre_diameter"], 0.5 * v["particle_diameter"]
+    L, H = v["channel_length"], v["channel_width"]
+    x_f = v["fibre_position"] * L
+    if 2 * a + 4 * r_p >= H:
+        raise UsageError("channel_width must exceed fibre_diameter + 2 particle_diameter")
+    if v["depth"] < 4 * v["particle_diameter"]:
+        raise UsageError("depth must be at least 4 particle_diameter (periodic neighbour cutoff)")
+    if x_f + a + 2 * r_p >= L:
+        raise UsageError("fibre_position puts the fibre beyond the outlet")
+    release_length = x_f - a - 6 * r_p
+    if release_length <= 0:
+        raise UsageError("fibre_position leaves no room for the release region upstream of the fibre")
+    solid = v["n_particles"] * math.pi / 6 * v["particle_diameter"] ** 3 / (release_length * H * v["depth"])
+    if solid > 0.2:
+        raise UsageError(f"n_particles: {v['n_particles']} particles fill {solid:.0%} of the release "
+                         "region (at most 20% can be placed without overlap); lower n_particles or "
+                         "enlarge the channel")
+    dt = v["step_fraction"] * r_p / v["U"]
+    eff = dict(v)
+    eff.update(dt=dt, steps=int(math.ceil(1.2 * L / (v["U"] * dt))), release_solid_fraction=solid,
+               liggghts_seed=next_prime(10007 + 2 * v["seed"]))
+    return eff
+
+
+def deck_variables(e):
+    return {
+        "H": e["channel_width"], "Lx": e["channel_length"], "Lz": e["depth"],
+        "a": 0.5 * e["fibre_diameter"], "xf": e["fibre_position"] * e["channel_length"],
+        "r_p": 0.5 * e["particle_diameter"], "rho_p": e["rho_p"], "U": e["U"],
+        "n": e["n_particles"], "E_pw": e["E_pw"], "E_pp": e["E_pp"],
+        "collisions": int(e["collisions"]), "dt": e["dt"], "steps": e["steps"],
+        "seed": e["liggghts_seed"],
+    }
+
+
+def execute(e, out_dir, launch):
+    r = {k: int(round(x)) for k, x in run_dem("channelFibre", deck_variables(e), REPORT, out_dir, launch).items()}
+    accounted = r["in_domain_mobile"] + r["captured"] + r["escaped"] + r["through_inlet"]
+    n = r["injected"]
+    eff = r["captured"] / n if n else 0.0
+    half_width = 0.5 * e["channel_width"] - 0.5 * e["particle_diameter"]
+    return dict(
+        r,
+        lost=n - accounted,
+        efficiency=eff,
+        efficiency_stderr=references.binomial_stderr(eff, n),
+        reference_efficiency=references.straight_line_capture_fraction(
+            0.5 * e["fibre_diameter"], 0.5 * e["particle_diameter"], half_width),
+        reference="straight_line_capture_fraction (exact without particle-particle contacts)",
+    )
+
+
+CASE = Case("channelFibre", "DEM only: particles on straight paths past one fibre, captured on touch",
+            PARAMETERS, derive, execute)

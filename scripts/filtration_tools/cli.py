@@ -1,0 +1,90 @@
+"""Command line of scripts/filtration: setup, run, test."""
+import argparse
+import json
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+from . import cases
+from .cases.base import Launch, RunFailed
+from .params import UsageError, resolve
+from .paths import CMAKE_BUILD, REPO, RUNS, VENV
+from .setup_env import setup
+
+
+def write_json_atomic(path, data):
+    tmp = path.with_suffix(".json.tmp")
+    tmp.write_text(json.dumps(data, indent=2, sort_keys=False) + "\n")
+    os.replace(tmp, path)
+
+
+def cmd_setup(args):
+    setup()
+    return 0
+
+
+def cmd_run(args):
+    case = cases.get(args.case)
+    effective = case.derive(resolve(case.parameters, args.set))
+    if args.np < 1:
+        raise UsageError(f"--np must be at least 1, got {args.np}")
+    launch = Launch(args.np, args.hostfile or "")
+    launch.mpi_prefix()  # checks the hostfile
+    out = Path(args.out) if args.out else RUNS / f"{case.name}-{time.strftime('%Y%m%d-%H%M%S')}"
+    results_path = out / "results.json"
+    if results_path.exists() and not args.overwrite:
+        raise UsageError(f"{results_path} exists from an earlier run; choose another --out or pass --overwrite")
+    setup(quiet=True)
+    out.mkdir(parents=True, exist_ok=True)
+    print(f"[run] {case.name} on {args.np} rank(s) -> {out}", flush=True)
+    t0 = time.perf_counter()
+    outputs = case.execute(effective, str(out), launch)
+    results = {"case": case.name, "parameters": effective, "np": args.np,
+               "wall_time_s": time.perf_counter() - t0, **outputs}
+    write_json_atomic(results_path, results)
+    summary = ", ".join(f"{k}={outputs[k]:.6g}" if isinstance(outputs[k], float) else f"{k}={outputs[k]}"
+                        for k in outputs if not isinstance(outputs[k], (str, list, dict)))
+    print(f"[run] {summary}")
+    print(f"[run] results: {results_path}")
+    if outputs.get("lost"):
+        raise RunFailed(f"{outputs['lost']} particle(s) unaccounted for (injected != in domain + captured + removed)")
+    return 0
+
+
+def cmd_test(args):
+    setup(quiet=True)
+    env = dict(os.environ, FILTRATION_CMAKE_BUILD=str(CMAKE_BUILD))
+    cmd = [str(VENV / "bin" / "python"), "-m", "pytest", str(REPO / "tests"), *args.pytest_args]
+    return subprocess.run(cmd, cwd=REPO, env=env).returncode
+
+
+def parser():
+    p = argparse.ArgumentParser(prog="filtration", description=__doc__)
+    sub = p.add_subparsers(dest="command", required=True)
+    sub.add_parser("setup", help="install what is missing and build what is out of date").set_defaults(func=cmd_setup)
+    r = sub.add_parser("run", help="run a scene, leave DIR/results.json")
+    r.add_argument("case", help=f"one of: {', '.join(sorted(cases.CASES))}")
+    r.add_argument("--np", type=int, default=1, help="MPI ranks")
+    r.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="override a parameter")
+    r.add_argument("--out", help="output folder (default build/runs/CASE-TIME)")
+    r.add_argument("--hostfile", help="MPI hostfile")
+    r.add_argument("--overwrite", action="store_true", help="replace results.json of an earlier run in --out")
+    r.set_defaults(func=cmd_run)
+    t = sub.add_parser("test", help="run the test suite (C++ unit tests included)")
+    t.add_argument("pytest_args", nargs=argparse.REMAINDER, help="passed to pytest")
+    t.set_defaults(func=cmd_test)
+    return p
+
+
+def main(argv=None):
+    args = parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except UsageError as e:
+        print(f"filtration: error: {e}", file=sys.stderr)
+        return 2
+    except RunFailed as e:
+        print(f"filtration: run failed: {e}", file=sys.stderr)
+        return 1

@@ -1,0 +1,78 @@
+"""Scene parameters: declared once per case with unit, default and valid range; parsed strictly.
+
+A bad --set (unknown key, unparsable value, value out of range) raises UsageError naming the
+key; the launcher turns it into exit code 2 before anything is written.
+"""
+from dataclasses import dataclass
+from typing import Optional
+
+
+class UsageError(Exception):
+    """A user error: printed without a traceback, exit code 2."""
+
+
+@dataclass(frozen=True)
+class Param:
+    name: str
+    default: object
+    unit: str
+    help: str
+    lo: Optional[float] = None        # inclusive bounds unless *_open
+    hi: Optional[float] = None
+    lo_open: bool = False
+    hi_open: bool = False
+
+    @property
+    def kind(self):
+        return type(self.default)
+
+    def parse(self, text):
+        try:
+            if self.kind is bool:
+                low = str(text).lower()
+                if low not in ("1", "0", "true", "false", "yes", "no", "on", "off"):
+                    raise ValueError
+                value = low in ("1", "true", "yes", "on")
+            elif self.kind is int:
+                value = int(text)
+            else:
+                value = float(text)
+        except ValueError:
+            raise UsageError(f"parameter '{self.name}': cannot read '{text}' as {self.kind.__name__}") from None
+        self.check(value)
+        return value
+
+    def check(self, value):
+        if self.kind is bool:
+            return
+        bad_lo = self.lo is not None and (value <= self.lo if self.lo_open else value < self.lo)
+        bad_hi = self.hi is not None and (value >= self.hi if self.hi_open else value > self.hi)
+        if bad_lo or bad_hi:
+            lo = "-inf" if self.lo is None else f"{self.lo:g}"
+            hi = "inf" if self.hi is None else f"{self.hi:g}"
+            interval = f"{'(' if self.lo_open else '['}{lo}, {hi}{')' if self.hi_open else ']'}"
+            unit = "" if self.unit in ("1", "-") else f" {self.unit}"
+            raise UsageError(f"parameter '{self.name}' = {value:g}{unit} is outside {interval}")
+
+
+def positive(name, default, unit, help):
+    return Param(name, default, unit, help, lo=0.0, lo_open=True)
+
+
+def fraction(name, default, help):
+    return Param(name, default, "1", help, lo=0.0, hi=1.0)
+
+
+def resolve(params, settings):
+    """Defaults overridden by `key=value` strings; unknown keys are an error listing valid ones."""
+    table = {p.name: p for p in params}
+    values = {p.name: p.default for p in params}
+    for item in settings:
+        key, sep, text = item.partition("=")
+        key = key.strip()
+        if not sep:
+            raise UsageError(f"--set expects key=value, got '{item}'")
+        if key not in table:
+            raise UsageError(f"unknown parameter '{key}'; valid parameters: {', '.join(sorted(table))}")
+        values[key] = table[key].parse(text.strip())
+    return values
