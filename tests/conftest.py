@@ -1,0 +1,113 @@
+"""Shared test helpers: the launcher as users run it, and a reference-vs-measured check table."""
+import json
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO / "scripts"))
+LAUNCHER = REPO / "scripts" / "filtration"
+
+_CHECKS = []
+
+
+def run_launcher(*args, timeout=600):
+    """scripts/filtration ARGS as a subprocess; returns CompletedProcess (text)."""
+    return subprocess.run([sys.executable, str(LAUNCHER), *map(str, args)], capture_output=True, errors="replace",
+                          text=True, timeout=timeout, cwd=REPO)
+
+
+def run_case(case, out, *sets, np=1):
+    """Run a scene; fail with the launcher's output if it fails; return results.json."""
+    args = ["run", case, "--out", out, "--np", np]
+    for s in sets:
+        args += ["--set", s]
+    res = run_launcher(*args)
+    assert res.returncode == 0, f"run failed:\n{res.stdout}\n{res.stderr}"
+    return json.loads((Path(out) / "results.json").read_text())
+
+
+class Check:
+    """Assert |measured - reference| <= tol (absolute) and record the row for the summary table."""
+
+    def __init__(self, nodeid):
+        self.nodeid = nodeid
+        self.t0 = time.perf_counter()
+
+    def __call__(self, name, reference, measured, tol, rel=False):
+        err = abs(measured - reference)
+        rel_err = err / abs(reference) if reference else float("nan")
+        limit = tol * abs(reference) if rel else tol
+        row = (self.nodeid.split("::")[-1], name, reference, measured, rel_err, limit,
+               time.perf_counter() - self.t0)
+        _CHECKS.append(row)
+        print(f"{name}: reference {reference:.10g}, measured {measured:.10g}, "
+              f"rel. error {rel_err:.3e}, tolerance {limit:.3e}, time {row[-1]:.2f} s")
+        assert err <= limit, f"{name}: |{measured} - {reference}| = {err:.3e} > {limit:.3e}"
+
+
+@pytest.fixture
+def check(request):
+    return Check(request.node.nodeid)
+
+
+def pytest_terminal_summary(terminalreporter):
+    if not _CHECKS:
+        return
+    tr = terminalreporter
+    tr.section("reference vs measured")
+    tr.write_line(f"{'test':38s} {'quantity':40s} {'reference':>13s} {'measured':>13s} {'rel.err':>9s} {'tol(abs)':>9s} {'time/s':>7s}")
+    for test, name, ref, meas, rel, lim, t in _CHECKS:
+        tr.write_line(f"{test[:38]:38s} {name[:40]:40s} {ref:13.6g} {meas:13.6g} {rel:9.2e} {lim:9.2e} {t:7.2f}")
+
+
+def run_deck(tmp_path, text, report=(), np=1):
+    """Run a LIGGGHTS deck text through the DEM driver (plugin loaded).
+
+    Returns (exit code, combined output, {variable: value} for the names in report).
+    """
+    from filtration_tools.cases.base import Launch
+    from filtration_tools.paths import DEM_DRIVER
+
+    deck = tmp_path / "in.test"
+    deck.write_text(text)
+    results = tmp_path / "report.json"
+    cmd = Launch(np).mpi_prefix() + [str(DEM_DRIVER), "-in", str(deck), "-log", "none"]
+    if report:
+        cmd += ["-report", ",".join(report), "-results", str(results)]
+    res = subprocess.run(cmd, capture_output=True, text=True, errors="replace", cwd=tmp_path, timeout=300)
+    values = json.loads(results.read_text()) if report and results.exists() else {}
+    return res.returncode, res.stdout + res.stderr, values
+
+
+# A one-particle deck: walls and particles of the plugin's impulse model; {wall} and {extra} filled in.
+SINGLE_PARTICLE_DECK = """
+atom_style granular
+atom_modify map array sort 0 0.0
+boundary f f f
+newton off
+communicate single vel yes
+units si
+region box block -1e-3 1e-3 -1e-3 1e-3 -1e-3 1e-3 units box
+create_box 2 box
+fix m1 all property/global elasticity peratomtypepair 2 {E} {E} {E} {E}
+fix wall all wall/gran model impulse tangential off {cohesion} primitive type 2 {wall}
+{extra}
+create_atoms 1 single {x} {y} {z} units box
+set atom 1 diameter {d} density 2500
+velocity all set {vx} {vy} {vz} units box
+pair_style none
+fix integrate all nve/sphere
+timestep {dt}
+run {steps}
+variable vx equal vx[1]
+variable vy equal vy[1]
+variable vz equal vz[1]
+variable px equal x[1]
+variable py equal y[1]
+variable pz equal z[1]
+"""

@@ -1,0 +1,37 @@
+"""channelFibre (DEM only) end to end: the captured fraction of straight paths is geometric."""
+import pytest
+
+from conftest import run_case
+from filtration_tools import references
+
+
+def straight_line_reference(p):
+    a, r_p = 0.5 * p["fibre_diameter"], 0.5 * p["particle_diameter"]
+    return references.straight_line_capture_fraction(a, r_p, 0.5 * p["channel_width"] - r_p)
+
+
+@pytest.mark.e2e
+@pytest.mark.validate
+def test_straight_line_capture(tmp_path, check):
+    """No particle contacts: captured/injected vs (a + r_p)/(H/2 - r_p) within 3 binomial errors."""
+    res = run_case("channelFibre", tmp_path / "run", "n_particles=4000", "collisions=false")
+    p = res["parameters"]
+    ref = straight_line_reference(p)
+    assert res["reference_efficiency"] == pytest.approx(ref, rel=1e-15)
+    check("captured fraction", ref, res["efficiency"], 3 * references.binomial_stderr(ref, res["injected"]))
+    check("particles unaccounted for", 0, res["lost"], 0)
+    assert res["injected"] == 4000 and res["in_domain_mobile"] == 0
+
+
+@pytest.mark.e2e
+@pytest.mark.mpi
+@pytest.mark.validate
+def test_two_ranks_same_statistics(tmp_path, check):
+    """2 ranks, contacts on: conservation is exact and the captured fraction agrees with 1 rank
+    within the binomial scatter of two independent samples."""
+    one = run_case("channelFibre", tmp_path / "np1", "n_particles=3000")
+    two = run_case("channelFibre", tmp_path / "np2", "n_particles=3000", np=2)
+    check("particles unaccounted for, 2 ranks", 0, two["lost"], 0)
+    n, p = one["injected"], one["efficiency"]
+    sigma = (2 * p * (1 - p) / n) ** 0.5
+    check("captured fraction 2 ranks vs 1 rank", one["efficiency"], two["efficiency"], 3 * sigma)

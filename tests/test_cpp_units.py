@@ -1,0 +1,16 @@
+"""The C++ unit tests (GoogleTest, registered with ctest) as one pytest item."""
+import os
+import subprocess
+
+import pytest
+
+from conftest import REPO
+
+
+@pytest.mark.unit
+def test_ctest_suite():
+    build = os.environ.get("FILTRATION_CMAKE_BUILD", str(REPO / "build" / "cmake"))
+    res = subprocess.run(["ctest", "--output-on-failure"], cwd=build, capture_output=True, text=True)
+    print(res.stdout[-3000:])
+    assert res.returncode == 0, res.stdout + res.stderr
+    assert "tests passed" in res.stdout
