@@ -88,7 +88,7 @@ def foam_env():
         WM_MPLIB="SYSTEMOPENMPI", WM_ARCH="linux64", WM_ARCH_OPTION="64",
         WM_OPTIONS="linux64GccDPInt32Opt", WM_LABEL_OPTION="Int32", WM_NCOMPPROCS="2",
         FOAM_SRC=str(wm / "src"), FOAM_USER_APPBIN=str(FOAM_USER / "bin"),
-        FOAM_USER_LIBBIN=str(FOAM_USER / "lib"), FOAM_APPBIN="/usr/bin", FOAM_LIBBIN="/usr/lib/openfoam",
+        FOAM_USER_LIBBIN=str(FOAM_USER / "lib"), FOAM_APPBIN="/usr/bin", FOAM_LIBBIN="/usr/lib",
         FOAM_MPI="openmpi-system", MPI_ARCH_PATH=MPI_ARCH_PATH,
         PATH=f"{wm / 'wmake'}:{os.environ.get('PATH', '')}",
     )
@@ -157,16 +157,17 @@ def ensure_cmake_build():
 
 
 def foam_apps():
-    root = REPO / "src" / "openfoam"
-    return sorted(p.parent for p in root.glob("*/Make/files")) if root.exists() else []
+    """(application folder, built executable) for every src/openfoam/<app>/Make/files."""
+    apps = []
+    for files in sorted((REPO / "src" / "openfoam").glob("*/Make/files")):
+        exe = next(l.split("=", 1)[1].strip() for l in files.read_text().splitlines() if l.startswith("EXE"))
+        apps.append((files.parent.parent, FOAM_USER / "bin" / Path(exe).name))
+    return apps
 
 
 def ensure_foam_build():
-    for app in foam_apps():
-        exe_name = next((l.split("=", 1)[1].strip() for l in (app / "Make" / "files").read_text().splitlines()
-                         if l.startswith("EXE") or l.startswith("LIB")), None)
-        target = FOAM_USER / ("bin" if exe_name and "APPBIN" in exe_name else "lib") / Path(exe_name or "x").name
-        if target.exists() and target.stat().st_mtime >= newest_mtime([app]):
+    for app, exe in foam_apps():
+        if exe.exists() and exe.stat().st_mtime >= newest_mtime([app]):
             continue
         run(["wmake", "-s", app], env=foam_env())
 

@@ -1,8 +1,10 @@
 """Scene registry: each module defines one Case; `run` looks cases up here by name."""
 from ..params import UsageError
+from .channel import CASE as CHANNEL
 from .channel_fibre import CASE as CHANNEL_FIBRE
+from .darcy_block import CASE as DARCY_BLOCK
 
-CASES = {c.name: c for c in (CHANNEL_FIBRE,)}
+CASES = {c.name: c for c in (CHANNEL, CHANNEL_FIBRE, DARCY_BLOCK)}
 
 
 def get(name):

@@ -1,0 +1,69 @@
+"""channel: plane Poiseuille flow, periodic along x, driven at a fixed flow rate.
+
+References: dp = 12 mu U L / H^2 and centreline velocity 1.5 U (references.poiseuille_slot).
+"""
+from .. import references
+from ..params import Param, positive
+from .base import Case
+from .flow_common import FLUID, SOLVER, flow_outputs, solver_parameters
+from .foam import prepare_case, read_internal_field, read_pressure_drop, run_app, run_solver
+
+PARAMETERS = [
+    positive("height", 1.0e-3, "m", "channel height H (wall distance)"),
+    positive("length", 1.0e-3, "m", "periodic length L"),
+    positive("U", 0.01, "m/s", "mean velocity (fixed flow rate)"),
+    *FLUID,
+    Param("cells", 40, "1", "cells across the height (even)", lo=4),
+    Param("wall_grading", 4.0, "1", "centre-to-wall cell size ratio", lo=1.0),
+    *SOLVER,
+]
+
+
+def derive(v):
+    from ..params import UsageError
+    if v["cells"] % 2:
+        raise UsageError("cells must be even (two graded halves)")
+    e = dict(v)
+    e.update(solver_parameters(v, v["height"]))
+    return e
+
+
+def centreline_velocity(case, height):
+    """u at y = H/2 by quadratic interpolation through the three cell centres nearest to it
+    (exact for the parabolic profile), in the first column of cells."""
+    centres = read_internal_field(case, "C")
+    u = read_internal_field(case, "U")
+    x0 = min(c[0] for c in centres)
+    column = sorted((c[1], v[0]) for c, v in zip(centres, u) if abs(c[0] - x0) < 1e-12 * max(height, 1))
+    nearest = sorted(column, key=lambda p: abs(p[0] - 0.5 * height))[:3]
+    y_c = 0.5 * height
+    total = 0.0
+    for i, (yi, ui) in enumerate(nearest):
+        w = 1.0
+        for j, (yj, _) in enumerate(nearest):
+            if j != i:
+                w *= (y_c - yj) / (yi - yj)
+        total += w * ui
+    return total
+
+
+def execute(e, out_dir, launch):
+    nx = 4
+    case = prepare_case("channel", out_dir, {
+        **solver_parameters(e, e["height"]), "L": e["length"], "H": e["height"],
+        "depth": e["length"] / nx, "nx": nx, "ny": e["cells"], "wallGrading": e["wall_grading"],
+        "wallGradingInv": 1.0 / e["wall_grading"], "U": e["U"], "np": launch.np,
+        "decomposition": (1, launch.np, 1)})
+    run_app(case, "blockMesh")
+    run_solver(case, launch)
+    run_app(case, "postProcess", args=["-func", "writeCellCentres", "-latestTime"], log="writeCellCentres")
+    dp_ref, uc_ref = references.poiseuille_slot(e["mu"], e["U"], e["length"], e["height"])
+    out = flow_outputs(read_pressure_drop(case), dp_ref)
+    uc = centreline_velocity(case, e["height"])
+    out.update(centreline_velocity=uc, reference_centreline_velocity=uc_ref,
+               centreline_velocity_error=(uc - uc_ref) / uc_ref)
+    return out
+
+
+CASE = Case("channel", "plane Poiseuille flow at fixed flow rate (porous solver, no particles)",
+            PARAMETERS, derive, execute)

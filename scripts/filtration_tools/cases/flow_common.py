@@ -1,0 +1,34 @@
+"""Parameters and steps shared by the pure-flow scenes (channel, darcyBlock, fibreCell)."""
+from ..params import Param, positive
+
+FLUID = [
+    positive("mu", 0.05, "Pa s", "dynamic viscosity (a light oil)"),
+    positive("rho_f", 850.0, "kg/m^3", "fluid density"),
+]
+SOLVER = [
+    Param("max_steps", 200, "1", "time steps at most; the run stops earlier once steady", lo=1),
+    Param("steady_tolerance", 1e-10, "1", "steady when dp and U_s change by less than this per step",
+          lo=0.0),
+    positive("dt_viscous", 10.0, "1", "time step in viscous times L^2/nu of the scene's length L"),
+]
+
+
+def solver_parameters(e, length):
+    """Time step and run length in OpenFOAM terms; the scene's viscous time is length^2/nu."""
+    nu = e["mu"] / e["rho_f"]
+    dt = e["dt_viscous"] * length**2 / nu
+    return {"nu": nu, "rho": e["rho_f"], "deltaT": dt, "endTime": dt * e["max_steps"],
+            "writeInterval": e["max_steps"], "steadyTolerance": e["steady_tolerance"]}
+
+
+def flow_outputs(rows, reference_dp):
+    """Pressure-drop outputs of results.json from the solver's pressureDrop rows."""
+    t, dp, us = rows[-1]
+    return {
+        "pressure_drop_pa": dp,
+        "pressure_drop_series": [[r[0], r[1]] for r in rows],
+        "superficial_velocity": us,
+        "steps": len(rows),
+        "reference_pressure_drop_pa": reference_dp,
+        "pressure_drop_error": (dp - reference_dp) / reference_dp,
+    }

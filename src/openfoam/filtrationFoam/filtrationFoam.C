@@ -1,0 +1,105 @@
+/*---------------------------------------------------------------------------*\
+Application
+    filtrationFoam
+
+Description
+    Transient incompressible laminar solver (PIMPLE) for viscous flow through fibre filters:
+
+        ddt(U) + div(U U) = -grad(p) + div(nu grad U) - R U - Ksp U + F + g_p e
+        div(U) = 0
+
+    R: Darcy resistance of deposits (darcyResistance: none | depot | kozenyCarman);
+    Ksp, F: implicit and explicit particle momentum source (filled by the coupling layer);
+    g_p e: body force of the flow driver (none | fixedFlowRate | fixedPressureDrop).
+    The inlet-outlet pressure drop is written every time step (pressureDrop).
+
+    Configuration: constant/filtrationProperties (darcy, flowDriver, pressureDrop,
+    optional steadyTolerance), constant/couplingProperties (coupling), constant/transportProperties
+    (nu, rho), constant/turbulenceProperties (simulationType laminar).
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "singlePhaseTransportModel.H"
+#include "turbulentTransportModel.H"
+#include "pimpleControl.H"
+#include "fvOptions.H"
+#include "darcyResistance.H"
+#include "flowDriver.H"
+#include "pressureDrop.H"
+#include "couplingHook.H"
+
+int main(int argc, char *argv[])
+{
+    argList::addNote("Laminar PIMPLE solver for filtration with Darcy deposits and particle coupling.");
+
+    #include "postProcess.H"
+    #include "addCheckCaseOptions.H"
+    #include "setRootCaseLists.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+    #include "createControl.H"
+    #include "createFields.H"
+    #include "initContinuityErrs.H"
+
+    turbulence->validate();
+
+    // Optional: end the run when the pressure drop changes by less than this per step (relative)
+    const scalar steadyTolerance = filtrationProperties.getOrDefault<scalar>("steadyTolerance", 0);
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    scalar dpOld = 0, UsOld = 0;
+    while (runTime.run())
+    {
+        ++runTime;
+        Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        coupling.beforeFluidStep();
+
+        while (pimple.loop())
+        {
+            #include "UEqn.H"
+
+            while (pimple.correct())
+            {
+                #include "pEqn.H"
+            }
+
+            if (pimple.turbCorr())
+            {
+                laminarTransport.correct();
+                turbulence->correct();
+            }
+        }
+
+        // steady when neither the pressure drop nor the superficial velocity changes any more
+        const scalar dpNew = dp.update(p, U, driver, rho);
+        const scalar UsNew = driver.superficialVelocity(U);
+        Info<< "pressureDrop = " << dpNew << " Pa, superficial velocity = " << UsNew << " m/s" << endl;
+
+        const bool steady =
+            steadyTolerance > 0
+         && runTime.timeIndex() > 2
+         && mag(dpNew) + mag(UsNew) > 0
+         && mag(dpNew - dpOld) <= steadyTolerance*mag(dpNew)
+         && mag(UsNew - UsOld) <= steadyTolerance*mag(UsNew);
+        dpOld = dpNew;
+        UsOld = UsNew;
+        driver.endStep(U);
+        if (steady)
+        {
+            Info<< "Steady: pressure drop changed by less than " << steadyTolerance << " (relative)" << nl;
+            runTime.writeAndEnd();
+        }
+        else
+        {
+            runTime.write();
+        }
+
+        runTime.printExecutionTime(Info);
+    }
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}

@@ -1,0 +1,95 @@
+#include "flowDriver.H"
+#include "fvc.H"
+
+const Foam::Enum<Foam::flowDriver::driverType> Foam::flowDriver::driverNames
+({
+    { driverType::none, "none" },
+    { driverType::fixedFlowRate, "fixedFlowRate" },
+    { driverType::fixedPressureDrop, "fixedPressureDrop" },
+});
+
+Foam::flowDriver::flowDriver
+(
+    const fvMesh& mesh,
+    const dictionary& dict,
+    const dimensionedScalar& rho,
+    const dimensionedScalar& nu
+)
+:
+    mesh_(mesh),
+    type_(driverNames.get("type", dict)),
+    dir_(1, 0, 0),
+    Utarget_(0),
+    gradP_(0),
+    gradPprev_(0),
+    UsPrev_(0),
+    sensitivity_(0),
+    nSteps_(0),
+    length_(0),
+    boxVolume_(0)
+{
+    dir_ = type_ == driverType::none ? dict.getOrDefault<vector>("direction", dir_) : dict.get<vector>("direction");
+    if (mag(dir_) < SMALL)
+    {
+        FatalIOErrorInFunction(dict) << "flowDriver: direction must not be zero" << exit(FatalIOError);
+    }
+    dir_ /= mag(dir_);
+    const boundBox& bb = mesh.bounds();
+    const vector span = bb.span();
+    length_ = mag(cmptMultiply(span, dir_));
+    boxVolume_ = span.x()*span.y()*span.z();
+
+    if (type_ == driverType::none)
+    {
+        return;
+    }
+    else if (type_ == driverType::fixedFlowRate)
+    {
+        Utarget_ = dict.get<scalar>("U");
+        // start from the body force of the current mean flow state: zero, corrected each step
+        // slot flow between walls a distance h apart: U_s = g h^2/(12 nu); walls and fibres
+        // elsewhere only lower it. nu is read from transportProperties by the caller.
+        scalar h = GREAT;
+        for (Foam::direction d = 0; d < vector::nComponents; ++d)
+        {
+            if (mag(dir_[d]) < 0.5 && span[d] > SMALL && mesh.geometricD()[d] > 0) h = min(h, span[d]);
+        }
+        sensitivity_ = sqr(h)/(12*nu.value());
+        gradP_ = Utarget_/sensitivity_;   // first guess: at most the needed force
+    }
+    else
+    {
+        const scalar dp = dict.get<scalar>("pressureDrop");
+        gradP_ = dp/(rho.value()*length_);
+    }
+}
+
+Foam::scalar Foam::flowDriver::superficialVelocity(const volVectorField& U) const
+{
+    return gSum((U.primitiveField() & dir_)*mesh_.V().field())/boxVolume_;
+}
+
+Foam::dimensionedVector Foam::flowDriver::force() const
+{
+    return dimensionedVector("flowDriverForce", dimVelocity/dimTime, gradP_*dir_);
+}
+
+void Foam::flowDriver::endStep(const volVectorField& U)
+{
+    if (type_ != driverType::fixedFlowRate) return;
+
+    // Secant (quasi-Newton) update on the response U_s(g_p) of the step just solved.
+    // For creeping flow at time steps above the viscous time this response is linear, so the
+    // secant hits the target in one more step; the first step uses an upper bound of the
+    // sensitivity (slot flow across the narrowest span), so it never overshoots.
+    const scalar Us = superficialVelocity(U);
+    if (nSteps_ > 0 && mag(gradP_ - gradPprev_) > SMALL*mag(gradP_))
+    {
+        const scalar slope = (Us - UsPrev_)/(gradP_ - gradPprev_);
+        if (slope > 0) sensitivity_ = slope;
+    }
+    gradPprev_ = gradP_;
+    UsPrev_ = Us;
+    gradP_ += (Utarget_ - Us)/sensitivity_;
+    ++nSteps_;
+}

@@ -1,0 +1,87 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::flowDriver
+
+Description
+    Drives the flow through a streamwise-periodic domain by a uniform body force
+    g_p = -(mean pressure gradient)/rho along `direction`:
+
+        none               flow driven by boundary conditions only (g_p = 0)
+        fixedFlowRate      g_p adjusted after every time step (secant) until the superficial
+                           velocity U_s = integral(U . e dV) / V_box equals `U` (V_box: the
+                           domain's bounding-box volume, fibres included: U_s is the face
+                           velocity). The flow rate is held in the steady sense, which is what
+                           creeping, quasi-steady filtration needs; a time-accurate flow rate is
+                           set by inlet boundary conditions instead. (A per-corrector correction
+                           as in fvOptions meanVelocityForce diverges once nu dt/dx^2 >> 1.)
+        fixedPressureDrop  g_p = pressureDrop / (rho L), L the domain length along e
+
+    Example (constant/filtrationProperties):
+    \verbatim
+    flowDriver
+    {
+        type         fixedFlowRate;   // none | fixedFlowRate | fixedPressureDrop
+        direction    (1 0 0);
+        U            1e-3;            // fixedFlowRate: superficial velocity [m/s]
+        // pressureDrop 10;           // fixedPressureDrop: [Pa] over the domain length
+    }
+    \endverbatim
+\*---------------------------------------------------------------------------*/
+
+#ifndef flowDriver_H
+#define flowDriver_H
+
+#include "volFields.H"
+#include "Enum.H"
+
+namespace Foam
+{
+
+class flowDriver
+{
+public:
+    enum class driverType { none, fixedFlowRate, fixedPressureDrop };
+    static const Enum<driverType> driverNames;
+
+private:
+    const fvMesh& mesh_;
+    driverType type_;
+    vector dir_;
+    scalar Utarget_;
+    scalar gradP_;        // kinematic body force along dir_ [m/s2]
+    scalar gradPprev_;    // fixedFlowRate secant: previous force and response
+    scalar UsPrev_;
+    scalar sensitivity_;  // dU_s/dg_p estimate [s]
+    label nSteps_;
+    scalar length_;       // domain length along dir_ [m]
+    scalar boxVolume_;    // bounding-box volume [m3]
+
+public:
+    flowDriver
+    (
+        const fvMesh& mesh,
+        const dictionary& dict,
+        const dimensionedScalar& rho,
+        const dimensionedScalar& nu
+    );
+
+    const word& typeName() const { return driverNames[type_]; }
+    const vector& direction() const { return dir_; }
+    scalar length() const { return length_; }
+
+    //- Superficial velocity along the drive direction [m/s]
+    scalar superficialVelocity(const volVectorField& U) const;
+
+    //- Body force to add to the momentum equation [m/s2]
+    dimensionedVector force() const;
+
+    //- The kinematic body force along the direction [m/s2]
+    scalar gradP() const { return gradP_; }
+
+    //- fixedFlowRate: after a time step, set g_p for the next one (secant on U_s(g_p))
+    void endStep(const volVectorField& U);
+};
+
+}
+
+#endif
