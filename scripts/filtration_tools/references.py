@@ -55,3 +55,14 @@ def davies_pressure_drop(alpha, mu, face_velocity, depth, fibre_diameter):
 def square_array_cell_side(alpha, fibre_diameter):
     """Side s of the square unit cell holding one fibre at solid fraction alpha: pi d^2/4 = alpha s^2."""
     return fibre_diameter * math.sqrt(math.pi / (4.0 * alpha))
+
+
+def sangani_acrivos_square_factor(alpha):
+    """Square array of cylinders, flow normal to the axes (Sangani & Acrivos 1982, dilute series):
+    drag per length F = 4 pi mu U / K with K = -ln(alpha)/2 - 0.738 + alpha - 0.887 alpha^2 + 2.038 alpha^3."""
+    return -0.5 * math.log(alpha) - 0.738 + alpha - 0.887 * alpha**2 + 2.038 * alpha**3
+
+
+def square_array_pressure_drop(alpha, mu, face_velocity, depth, fibre_diameter):
+    """Pressure drop of a square fibre array: dp/L = F/s^2 = 16 alpha mu U/(K d_f^2)."""
+    return 16.0 * alpha * mu * face_velocity * depth / (sangani_acrivos_square_factor(alpha) * fibre_diameter**2)

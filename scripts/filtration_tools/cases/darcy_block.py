@@ -18,11 +18,10 @@ PARAMETERS = [
     fraction("solid_fraction", 0.3, "kozenyCarman mode: solid fraction phi of the block"),
     positive("particle_diameter", 5.0e-6, "m", "kozenyCarman mode: particle diameter"),
     *FLUID,
-    Param("cells", 300, "1", "cells along the domain (multiple of 3)", lo=3),
+    Param("cells", 1200, "1", "cells along the domain (multiple of 3)", lo=3),
     *SOLVER,
 ]
-# A stiff block (R dt >> 1) needs time steps well below the viscous time of the domain for PISO.
-PARAMETERS = [p if p.name != "dt_viscous" else positive("dt_viscous", 0.01, "1", p.help) for p in PARAMETERS]
+
 
 
 def derive(v):

@@ -6,19 +6,20 @@ FLUID = [
     positive("rho_f", 850.0, "kg/m^3", "fluid density"),
 ]
 SOLVER = [
-    Param("max_steps", 200, "1", "time steps at most; the run stops earlier once steady", lo=1),
+    Param("max_steps", 5000, "1", "pseudo-time steps at most; the run stops earlier once steady", lo=1),
     Param("steady_tolerance", 1e-10, "1", "steady when dp and U_s change by less than this per step",
           lo=0.0),
     positive("dt_viscous", 10.0, "1", "time step in viscous times L^2/nu of the scene's length L"),
 ]
 
 
-def solver_parameters(e, length):
+def solver_parameters(e, length, non_orthogonal_correctors=0):
     """Time step and run length in OpenFOAM terms; the scene's viscous time is length^2/nu."""
     nu = e["mu"] / e["rho_f"]
     dt = e["dt_viscous"] * length**2 / nu
     return {"nu": nu, "rho": e["rho_f"], "deltaT": dt, "endTime": dt * e["max_steps"],
-            "writeInterval": e["max_steps"], "steadyTolerance": e["steady_tolerance"]}
+            "writeInterval": e["max_steps"], "steadyTolerance": e["steady_tolerance"],
+            "nNonOrthogonalCorrectors": non_orthogonal_correctors}
 
 
 def flow_outputs(rows, reference_dp):

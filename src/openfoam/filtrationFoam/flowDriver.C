@@ -74,15 +74,31 @@ Foam::dimensionedVector Foam::flowDriver::force() const
     return dimensionedVector("flowDriverForce", dimVelocity/dimTime, gradP_*dir_);
 }
 
-void Foam::flowDriver::endStep(const volVectorField& U)
+void Foam::flowDriver::endStep
+(
+    volVectorField& U,
+    volScalarField& p,
+    surfaceScalarField& phi,
+    const bool homogeneous
+)
 {
     if (type_ != driverType::fixedFlowRate) return;
 
-    // Secant (quasi-Newton) update on the response U_s(g_p) of the step just solved.
-    // For creeping flow at time steps above the viscous time this response is linear, so the
-    // secant hits the target in one more step; the first step uses an upper bound of the
-    // sensitivity (slot flow across the narrowest span), so it never overshoots.
     const scalar Us = superficialVelocity(U);
+    if (homogeneous && mag(Us) > VSMALL)
+    {
+        // Creeping flow driven by g_p alone is linear in g_p: scaling g_p, U, phi and p together
+        // by U/U_s keeps every equation satisfied as well as before and meets the flow rate now.
+        const scalar ratio = Utarget_/Us;
+        gradP_ *= ratio;
+        U.primitiveFieldRef() *= ratio;
+        U.correctBoundaryConditions();
+        phi *= ratio;
+        p *= ratio;
+        return;
+    }
+
+    // Otherwise (explicit sources present) a secant update on the response U_s(g_p).
     if (nSteps_ > 0 && mag(gradP_ - gradPprev_) > SMALL*mag(gradP_))
     {
         const scalar slope = (Us - UsPrev_)/(gradP_ - gradPprev_);

@@ -7,12 +7,14 @@ Description
     g_p = -(mean pressure gradient)/rho along `direction`:
 
         none               flow driven by boundary conditions only (g_p = 0)
-        fixedFlowRate      g_p adjusted after every time step (secant) until the superficial
-                           velocity U_s = integral(U . e dV) / V_box equals `U` (V_box: the
-                           domain's bounding-box volume, fibres included: U_s is the face
-                           velocity). The flow rate is held in the steady sense, which is what
-                           creeping, quasi-steady filtration needs; a time-accurate flow rate is
-                           set by inlet boundary conditions instead. (A per-corrector correction
+        fixedFlowRate      after every time step the superficial velocity
+                           U_s = integral(U . e dV) / V_box (V_box: the domain's bounding-box
+                           volume, fibres included: U_s is the face velocity) is brought to `U`:
+                           creeping flow is linear in g_p, so g_p, U, phi and p are scaled by
+                           U/U_s together; with explicit particle forces a secant update of g_p
+                           is used instead. The flow rate is held in the steady sense, which is
+                           what creeping, quasi-steady filtration needs; a time-accurate flow
+                           rate is set by inlet boundary conditions. (A per-corrector correction
                            as in fvOptions meanVelocityForce diverges once nu dt/dx^2 >> 1.)
         fixedPressureDrop  g_p = pressureDrop / (rho L), L the domain length along e
 
@@ -78,8 +80,10 @@ public:
     //- The kinematic body force along the direction [m/s2]
     scalar gradP() const { return gradP_; }
 
-    //- fixedFlowRate: after a time step, set g_p for the next one (secant on U_s(g_p))
-    void endStep(const volVectorField& U);
+    //- fixedFlowRate, after a time step: meet the flow rate. With homogeneous = true (no source
+    //  independent of U) g_p, U, phi and p are scaled together (exact for creeping flow);
+    //  otherwise g_p is set for the next step by a secant on U_s(g_p).
+    void endStep(volVectorField& U, volScalarField& p, surfaceScalarField& phi, bool homogeneous);
 };
 
 }

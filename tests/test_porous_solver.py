@@ -1,0 +1,116 @@
+"""filtrationFoam (the porous solver) against analytic flows; its input errors."""
+import re
+
+import pytest
+
+from conftest import run_case
+from filtration_tools import references
+from filtration_tools.cases import foam
+from filtration_tools.cases.base import Launch, RunFailed
+
+
+@pytest.mark.e2e
+@pytest.mark.validate
+def test_channel_poiseuille(tmp_path, check):
+    """Plane Poiseuille flow: dp = 12 mu U L/H^2 and u_max = 1.5 U, within 0.5 %."""
+    res = run_case("channel", tmp_path / "run")
+    check("pressure drop [Pa]", res["reference_pressure_drop_pa"], res["pressure_drop_pa"], 5e-3, rel=True)
+    check("centreline velocity [m/s]", res["reference_centreline_velocity"], res["centreline_velocity"],
+          5e-3, rel=True)
+    check("superficial velocity held [m/s]", res["parameters"]["U"], res["superficial_velocity"], 1e-9, rel=True)
+
+
+@pytest.mark.e2e
+@pytest.mark.validate
+@pytest.mark.parametrize("mode", [0, 1], ids=["depot", "kozenyCarman"])
+def test_darcy_block(tmp_path, check, mode):
+    """Porous block: dp = mu U L/k within 0.5 % (depot: mu/k = C; Kozeny-Carman k(phi, d))."""
+    res = run_case("darcyBlock", tmp_path / "run", f"mode={mode}")
+    p = res["parameters"]
+    k = p["mu"] / p["C"] if mode == 0 else references.kozeny_carman_permeability(
+        p["particle_diameter"], p["solid_fraction"])
+    ref = references.darcy_pressure_drop(p["mu"], p["U"], p["block_length"], k)
+    assert res["reference_pressure_drop_pa"] == pytest.approx(ref, rel=1e-12)
+    check(f"Darcy pressure drop, {p['darcy_model']} [Pa]", ref, res["pressure_drop_pa"], 5e-3, rel=True)
+
+
+@pytest.mark.e2e
+@pytest.mark.validate
+@pytest.mark.parametrize("alpha", [0.01, 0.03, 0.1])
+def test_fibre_cell_kuwabara(tmp_path, check, alpha):
+    """Clean square-array cell vs the Kuwabara pressure drop 16 alpha mu U L/(Ku d_f^2), within 5 %
+    (the square array itself differs from the Kuwabara cell by about 1 %)."""
+    res = run_case("fibreCell", tmp_path / "run", f"alpha={alpha}")
+    p = res["parameters"]
+    ref = references.kuwabara_pressure_drop(alpha, p["mu"], p["U"], p["cell_side"], p["fibre_diameter"])
+    check(f"fibre cell dp vs Kuwabara, alpha={alpha} [Pa]", ref, res["pressure_drop_pa"], 0.05, rel=True)
+    sq = references.square_array_pressure_drop(alpha, p["mu"], p["U"], p["cell_side"], p["fibre_diameter"])
+    check(f"fibre cell dp vs square array, alpha={alpha} [Pa]", sq, res["pressure_drop_pa"], 0.01, rel=True)
+
+
+@pytest.mark.e2e
+@pytest.mark.long
+def test_fibre_cell_resolution_convergence(tmp_path, check):
+    """Three resolutions: the pressure drop is mesh-independent to 0.5 % (the spread of the
+    three) and the finest is within 2 % of Kuwabara. Prints the convergence table."""
+    rows = []
+    for r in (16, 32, 64):
+        res = run_case("fibreCell", tmp_path / f"r{r}", f"resolution={r}")
+        rows.append((r, res["parameters"]["cells"], res["pressure_drop_pa"], res["pressure_drop_error"],
+                     res["steps"], res["wall_time_s"]))
+    print("\nresolution  cells  dp[Pa]  error vs Kuwabara  steps  wall[s]")
+    for r in rows:
+        print(f"{r[0]:10d} {r[1]:6d} {r[2]:.6g} {r[3]:+.4%} {r[4]:6d} {r[5]:.1f}")
+    dps = [r[2] for r in rows]
+    check("spread of dp over resolutions (relative)", 0.0, (max(dps) - min(dps)) / dps[-1], 5e-3)
+    check("finest-resolution dp vs Kuwabara", 0.0, rows[2][3], 0.02)
+
+
+@pytest.mark.e2e
+@pytest.mark.mpi
+@pytest.mark.validate
+def test_two_ranks_same_pressure_drop(tmp_path, check):
+    """decomposePar onto 2 ranks gives the 1-rank pressure drop to 1e-6 relative."""
+    one = run_case("fibreCell", tmp_path / "np1", "resolution=16")
+    two = run_case("fibreCell", tmp_path / "np2", "resolution=16", np=2)
+    check("dp on 2 ranks vs 1 rank [Pa]", one["pressure_drop_pa"], two["pressure_drop_pa"], 1e-6, rel=True)
+
+
+def prepared_channel(tmp_path):
+    from filtration_tools.cases import channel
+    e = channel.derive({p.name: p.default for p in channel.PARAMETERS})
+    out = tmp_path / "run"
+    out.mkdir()
+    case = foam.prepare_case("channel", out, {
+        **channel.solver_parameters(e, e["height"]), "L": 1e-3, "H": 1e-3, "depth": 2.5e-4, "nx": 2,
+        "ny": 8, "wallGrading": 1.0, "wallGradingInv": 1.0, "U": 0.01, "np": 1, "decomposition": (1, 1, 1)})
+    foam.run_app(case, "blockMesh")
+    return case
+
+
+def edit(path, pattern, replacement):
+    text = path.read_text()
+    new = re.sub(pattern, replacement, text)
+    assert new != text, f"{pattern} not found in {path}"
+    path.write_text(new)
+
+
+@pytest.mark.unit
+@pytest.mark.parametrize("dictionary, pattern, replacement, named", [
+    ("constant/transportProperties", r"\nrho\s+\$rho;[^\n]*", "", "rho"),
+    ("constant/filtrationProperties", r" U \$U;", " ", "U"),
+    ("constant/filtrationProperties", r"model none;", "model sponge;", "kozenyCarman"),
+    ("constant/filtrationProperties", r"type fixedFlowRate;", "type windy;", "fixedPressureDrop"),
+    ("constant/couplingProperties", r"coupling none;", "coupling magic;", "none"),
+], ids=["missing rho", "missing flowDriver U", "unknown darcy model", "unknown flow driver",
+        "unknown coupling"])
+def test_bad_dictionary_is_named(tmp_path, dictionary, pattern, replacement, named):
+    case = prepared_channel(tmp_path)
+    edit(case / dictionary, pattern, replacement)
+    if named == "rho":   # the dictionaries #include the parameters file: drop it there too
+        edit(case / "parameters", r"\nrho\s[^\n]*", "")
+    with pytest.raises(RunFailed) as err:
+        foam.run_app(case, "filtrationFoam", Launch())
+    message = str(err.value)
+    print(message[:400])
+    assert "FOAM FATAL" in (case / "log.filtrationFoam").read_text() and named in message
