@@ -1,6 +1,6 @@
 """Benchmark (opt-in: -m bench): filtrationFoam against Debian's pimpleFoam on the same mesh.
 
-The clean fibreCell case (resolution 32) runs a fixed number of pseudo-time steps three times in
+The clean fibreCell case (resolution 48, 9216 cells) runs a fixed number of pseudo-time steps three times in
 one session: pimpleFoam driven by a constant body force (fvOptions), filtrationFoam with no Darcy
 model, and filtrationFoam with the depot Darcy model on (zero deposit) and the particle source
 fields in the momentum equation. Reported: cells x steps per second and the ratios; the added
@@ -52,7 +52,7 @@ def timed(case, app):
 
 @pytest.mark.bench
 def test_solver_speed_against_pimpleFoam(tmp_path):
-    e = fibre_cell.derive({p.name: p.default for p in fibre_cell.PARAMETERS})
+    e = fibre_cell.derive({**{p.name: p.default for p in fibre_cell.PARAMETERS}, "resolution": 48})
     cells = e["cells"]
     pimple = make_case(tmp_path, "pimple", e)
     # the body force of the converged filtrationFoam run (any constant force times the same work)
