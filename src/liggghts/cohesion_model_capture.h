@@ -1,8 +1,9 @@
 /* Capture on touch: a particle touching a surface of this model is immobilised at once.
 
    This is the single-fibre rule of interception theory (an infinite sticking barrier): the
-   first contact marks the particle IMMOBILISED in the per-atom property "filtrationState";
-   fix filtration/state then holds it (u_p = 0 and all forces cancelled, paper Eq. 18).
+   first contact marks the particle IMMOBILISED in the per-atom property "filtrationState" (and
+   the surface's type in "filtrationCapturedBy"); fix filtration/state then holds it (u_p = 0 and
+   all forces cancelled, paper Eq. 18).
    The model adds no force of its own. On a particle pair, a mobile particle touching an
    immobilised one is captured too (deposits grow as agglomerates).
 
@@ -32,7 +33,7 @@ class CohesionModel<COHESION_CAPTURE> : public CohesionModelBase
 {
 public:
   CohesionModel(LAMMPS *lmp, IContactHistorySetup *hsetup, class ContactModelBase *c)
-    : CohesionModelBase(lmp, hsetup, c), state(NULL) {}
+    : CohesionModelBase(lmp, hsetup, c), state(NULL), capturedBy(NULL) {}
 
   void registerSettings(Settings &) {}
   void postSettings(IContactHistorySetup *, ContactModelBase *) {}
@@ -42,6 +43,14 @@ public:
     // errflag: LIGGGHTS stops with an error naming the property if fix filtration/state is missing
     state = static_cast<FixPropertyAtom *>(modify->find_fix_property(
         Filtration::STATE_PROPERTY, "property/atom", "scalar", 0, 0, "cohesion model capture"));
+    capturedBy = static_cast<FixPropertyAtom *>(modify->find_fix_property(
+        Filtration::CAPTURED_BY_PROPERTY, "property/atom", "scalar", 0, 0, "cohesion model capture"));
+  }
+
+  void capture(int i, int by)
+  {
+    state->vector_atom[i] = Filtration::IMMOBILISED;
+    capturedBy->vector_atom[i] = by;
   }
 
   void surfacesIntersect(SurfacesIntersectData &sidata, ForceData &, ForceData &)
@@ -49,7 +58,7 @@ public:
     if (!sidata.computeflag) return;
     double *s = state->vector_atom;
     if (sidata.is_wall) {
-      s[sidata.i] = Filtration::IMMOBILISED;
+      if (s[sidata.i] != Filtration::IMMOBILISED) capture(sidata.i, sidata.jtype);
     } else {
       // a mobile particle touching a deposit joins it; two mobile particles do not stick
       // (ghost states are forward-communicated by fix filtration/state; each rank marks only
@@ -57,8 +66,8 @@ public:
       const bool i_stuck = s[sidata.i] == Filtration::IMMOBILISED;
       const bool j_stuck = s[sidata.j] == Filtration::IMMOBILISED;
       if (i_stuck == j_stuck) return;
-      if (sidata.i < atom->nlocal) s[sidata.i] = Filtration::IMMOBILISED;
-      if (sidata.j < atom->nlocal) s[sidata.j] = Filtration::IMMOBILISED;
+      if (!i_stuck && sidata.i < atom->nlocal) capture(sidata.i, sidata.jtype);
+      if (!j_stuck && sidata.j < atom->nlocal) capture(sidata.j, sidata.itype);
     }
   }
 
@@ -69,6 +78,7 @@ public:
 
 private:
   FixPropertyAtom *state;
+  FixPropertyAtom *capturedBy;
 };
 
 }  // namespace ContactModels

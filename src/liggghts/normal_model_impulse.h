@@ -14,6 +14,10 @@
        F_n = max(0, m_eff (v_target - v_n) / dt).
    Resting contacts therefore keep the overlap of first touch and never sink.
 
+   A hit on an immobilised particle (fix filtration/state) acts like a wall impact (paper 2.4):
+   m_eff is the mobile partner's mass; the equal and opposite force on the immobilised one is
+   what may blow it off (fix filtration/state compares it with F_stick).
+
    Parameters (property/global, per material pair):
        fix m1 all property/global elasticity peratomtypepair 2 0.0 0.0 0.0 0.0  (model_properties.h)
    Example:
@@ -30,7 +34,11 @@ NORMAL_MODEL(IMPULSE, impulse, 40)
 #include "contact_models.h"
 #include "normal_model_base.h"
 #include "update.h"
+#include "atom.h"
+#include "fix_property_atom.h"
+#include "modify.h"
 #include "model_properties.h"
+#include "particle_state.h"
 
 namespace LIGGGHTS {
 namespace ContactModels {
@@ -40,7 +48,7 @@ class NormalModel<IMPULSE> : public NormalModelBase
 {
 public:
   NormalModel(LAMMPS *lmp, IContactHistorySetup *hsetup, class ContactModelBase *c)
-    : NormalModelBase(lmp, hsetup, c), elasticity(NULL), history_offset(-1)
+    : NormalModelBase(lmp, hsetup, c), elasticity(NULL), state(NULL), history_offset(-1)
   {
     history_offset = hsetup->add_history_value("impulse_first_overlap", "0");
   }
@@ -52,6 +60,18 @@ public:
   {
     registry.registerProperty("elasticity", &Filtration::createElasticity);
     registry.connect("elasticity", elasticity, "model impulse");
+    // optional: without fix filtration/state there are no immobilised particles
+    state = static_cast<FixPropertyAtom *>(modify->find_fix_property(
+        Filtration::STATE_PROPERTY, "property/atom", "scalar", 0, 0, "model impulse", false));
+  }
+
+  double effectiveMass(const SurfacesIntersectData &sidata) const
+  {
+    if (sidata.is_wall || !state) return sidata.meff;
+    const bool i_held = state->vector_atom[sidata.i] == Filtration::IMMOBILISED;
+    const bool j_held = state->vector_atom[sidata.j] == Filtration::IMMOBILISED;
+    if (i_held == j_held) return sidata.meff;
+    return i_held ? atom->rmass[sidata.j] : atom->rmass[sidata.i];
   }
 
   double stressStrainExponent() { return 1.0; }
@@ -69,7 +89,7 @@ public:
 
     const double vn = sidata.vn;                        // < 0: approaching
     const double v_target = std::max(-E * vn, 0.0) + std::max(sidata.deltan - d0, 0.0) / dt;
-    const double Fn = std::max(0.0, sidata.meff * (v_target - vn) / dt);
+    const double Fn = std::max(0.0, effectiveMass(sidata) * (v_target - vn) / dt);
 
     sidata.Fn = Fn;
     sidata.kn = sidata.kt = 0.0;
@@ -87,6 +107,7 @@ public:
 
 private:
   double **elasticity;
+  FixPropertyAtom *state;
   int history_offset;
 };
 

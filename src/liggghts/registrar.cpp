@@ -54,13 +54,18 @@ struct Registrar
     Factory &models = Factory::instance();
     models.addNormalModel("impulse", IMPULSE);
     models.addCohesionModel("capture", COHESION_CAPTURE);
+    models.addCohesionModel("fibre", COHESION_FIBRE);
 
     add_combination<IMPULSE, TANGENTIAL_OFF, COHESION_OFF>();
     add_combination<IMPULSE, TANGENTIAL_OFF, COHESION_CAPTURE>();
     add_combination<IMPULSE, TANGENTIAL_NO_HISTORY, COHESION_OFF>();
     add_combination<IMPULSE, TANGENTIAL_NO_HISTORY, COHESION_CAPTURE>();
+    add_combination<IMPULSE, TANGENTIAL_OFF, COHESION_FIBRE>();
+    add_combination<IMPULSE, TANGENTIAL_NO_HISTORY, COHESION_FIBRE>();
     add_combination<HERTZ, TANGENTIAL_HISTORY, COHESION_CAPTURE>();
     add_combination<HOOKE, TANGENTIAL_HISTORY, COHESION_CAPTURE>();
+    add_combination<HERTZ, TANGENTIAL_HISTORY, COHESION_FIBRE>();
+    add_combination<HOOKE, TANGENTIAL_HISTORY, COHESION_FIBRE>();
   }
 };
 
