@@ -193,3 +193,53 @@ def test_blow_off_by_impact(tmp_path, check, factor):
         check("holds against the hit", 2.0, v["st1"], 0.0)
         check("stuck particle did not move [m]", 0.0, v["xa"], 0.0)
         check("hitter rebounds as from a wall [m/s]", -E * vb, v["vb_after"], 1e-10 * vb)
+
+
+@pytest.mark.unit
+def test_missing_fibre_friction_is_named(tmp_path):
+    body = GLIDE.format(z0=5e-6, d=1e-5, rho=RHO, u0=0.01, g=9.81)
+    text = "\n".join(l for l in deck(body).splitlines() if "fibreFriction" not in l) + "\nrun 10\n"
+    rc, out, _ = run_deck(tmp_path, text)
+    assert rc == 1 and "ERROR" in out and "fibreFriction" in out, out[-800:]
+
+
+COUNTS = """
+atom_style granular
+atom_modify map array sort 0 0.0
+boundary f f f
+newton off
+communicate single vel yes
+units si
+region box block -1e-3 1e-3 -1e-3 1e-3 -1e-3 1e-3 units box
+create_box 3 box
+fix m1 all property/global elasticity peratomtypepair 3 0 0 0 0 0 0 0 0 0
+fix state all filtration/state
+fix low all wall/gran model impulse tangential off cohesion capture primitive type 2 zplane -1e-4
+fix high all wall/gran model impulse tangential off cohesion capture primitive type 3 zplane 1e-4
+pair_style none
+fix integrate all nve/sphere
+timestep 1e-6
+create_atoms 1 single 0 0 -5e-5 units box
+create_atoms 1 single 0 0 5e-5 units box
+create_atoms 1 single 0 2e-4 0 units box
+set type 1 diameter 1e-5 density 2500
+group down id 1
+group up id 2
+velocity down set 0 0 -0.01 units box
+velocity up set 0 0 0.01 units box
+run 10000
+variable on2 equal f_state[5]
+variable on3 equal f_state[6]
+variable n_mobile equal f_state[1]
+variable n_immobile equal f_state[3]
+"""
+
+
+@pytest.mark.unit
+def test_captures_counted_per_wall_type(tmp_path, check):
+    rc, out, v = run_deck(tmp_path, COUNTS, report=("on2", "on3", "n_mobile", "n_immobile"))
+    assert rc == 0, out
+    check("captured on wall type 2", 1.0, v["on2"], 0.0)
+    check("captured on wall type 3", 1.0, v["on3"], 0.0)
+    check("still mobile", 1.0, v["n_mobile"], 0.0)
+    check("immobilised in all", 2.0, v["n_immobile"], 0.0)

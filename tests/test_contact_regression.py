@@ -1,0 +1,108 @@
+"""Regression references: forces of each contact model in fixed configurations.
+
+Each configuration is a deck evaluated with `run 0` (the set-up force pass) or a few steps; the
+numbers are compared with tests/reference/contact_forces.json to 1e-12 relative, so any change of
+a model's force shows. Where an analytic value exists it is checked as well. Regenerate after an
+intended change with FILTRATION_UPDATE_REFERENCES=1 scripts/filtration test -k regression.
+"""
+import json
+import math
+import os
+from pathlib import Path
+
+import pytest
+
+from conftest import run_deck
+
+REFERENCE = Path(__file__).parent / "reference" / "contact_forces.json"
+RHO, D, DT = 2500.0, 1.0e-5, 1.0e-6
+
+BASE = """
+atom_style granular
+atom_modify map array sort 0 0.0
+boundary f f f
+newton off
+communicate single vel yes
+units si
+region box block -1e-3 1e-3 -1e-3 1e-3 -1e-3 1e-3 units box
+create_box 2 box
+neighbor 2e-5 bin
+neigh_modify delay 0
+fix m1 all property/global elasticity peratomtypepair 2 0.5 0.5 0.5 0.5
+fix m2 all property/global fibreFriction peratomtypepair 2 0.3 0.3 0.3 0.3
+fix m3 all property/global stickingForce peratomtypepair 2 1e-9 1e-9 1e-9 1e-9
+fix m4 all property/global youngsModulus peratomtype 1e7 1e7
+fix m5 all property/global poissonsRatio peratomtype 0.3 0.3
+fix m6 all property/global coefficientRestitution peratomtypepair 2 0.5 0.5 0.5 0.5
+fix m7 all property/global coefficientFriction peratomtypepair 2 0.3 0.3 0.3 0.3
+fix m8 all property/global characteristicVelocity scalar 0.01
+fix state all filtration/state
+fix integrate all nve/sphere
+timestep {dt}
+{contact}
+create_atoms 1 single 0 0 {z1} units box
+set atom 1 diameter {d} density {rho}
+velocity all set 0.002 0.001 -0.01 units box
+{second}
+run {steps}
+variable fx equal fx[1]
+variable fy equal fy[1]
+variable fz equal fz[1]
+variable vz equal vz[1]
+"""
+SECOND = """create_atoms 1 single 0 0 {z2} units box
+set atom 2 diameter {d} density {rho}
+group b id 2
+velocity b set 0 0 0.004 units box"""
+PAIR_Z = (0.0, -0.99e-5)      # overlapping pair, approaching along z
+WALL_Z = 0.5 * D - 1.0e-7     # overlapping the plane z = 0 by 0.1 um
+
+CONFIGS = {
+    "impulse_pair": dict(contact="pair_style gran model impulse tangential off\npair_coeff * *", pair=True),
+    "impulse_wall": dict(contact="fix w all wall/gran model impulse tangential off primitive type 2 zplane 0.0"),
+    "hertz_pair": dict(contact="pair_style gran model hertz tangential history\npair_coeff * *", pair=True),
+    "hooke_pair": dict(contact="pair_style gran model hooke tangential history\npair_coeff * *", pair=True),
+    "hertz_wall_fibre": dict(contact="fix w all wall/gran model hertz tangential history cohesion fibre "
+                                     "primitive type 2 zplane 0.0"),
+    "impulse_wall_fibre": dict(contact="fix w all wall/gran model impulse tangential off cohesion fibre "
+                                       "primitive type 2 zplane 0.0", steps=1),
+}
+
+
+def evaluate(tmp_path, name):
+    c = CONFIGS[name]
+    deck = BASE.format(dt=DT, d=D, rho=RHO, contact=c["contact"], steps=c.get("steps", 0),
+                       z1=PAIR_Z[0] if c.get("pair") else WALL_Z,
+                       second=SECOND.format(z2=PAIR_Z[1], d=D, rho=RHO) if c.get("pair") else "")
+    rc, out, v = run_deck(tmp_path, deck, report=("fx", "fy", "fz", "vz"))
+    assert rc == 0, out
+    return v
+
+
+@pytest.fixture(scope="module")
+def stored():
+    return json.loads(REFERENCE.read_text()) if REFERENCE.exists() else {}
+
+
+@pytest.mark.unit
+@pytest.mark.parametrize("name", sorted(CONFIGS))
+def test_contact_force_regression(tmp_path, check, stored, name):
+    values = evaluate(tmp_path, name)
+    if os.environ.get("FILTRATION_UPDATE_REFERENCES"):
+        data = json.loads(REFERENCE.read_text()) if REFERENCE.exists() else {}
+        data[name] = values
+        REFERENCE.write_text(json.dumps(data, indent=2, sort_keys=True) + "\n")
+        pytest.skip("reference updated")
+    assert name in stored, f"no stored reference for {name}: regenerate (see module docstring)"
+    for key, ref in stored[name].items():
+        check(f"{name} {key}", ref, values[key], 1e-12 * max(abs(ref), 1e-30))
+
+
+@pytest.mark.unit
+def test_impulse_pair_force_is_eq20(tmp_path, check):
+    """Set-up force of an approaching overlapping pair: F = m_eff (1 + E) |v_n| / dt (Eq. 19-20)."""
+    v = evaluate(tmp_path, "impulse_pair")
+    m = RHO * math.pi / 6 * D**3
+    vn = 0.004 - (-0.01)                      # closing speed along z
+    check("impulse pair force fz [N]", 0.5 * m * 1.5 * vn / DT, v["fz"], 1e-12, rel=True)
+    check("impulse pair force fx [N] (none tangential)", 0.0, v["fx"], 1e-30)
