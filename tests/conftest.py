@@ -73,6 +73,7 @@ def run_deck(tmp_path, text, report=(), np=1):
     from filtration_tools.cases.base import Launch
     from filtration_tools.paths import DEM_DRIVER
 
+    tmp_path.mkdir(parents=True, exist_ok=True)
     deck = tmp_path / "in.test"
     deck.write_text(text)
     results = tmp_path / "report.json"

@@ -6,7 +6,7 @@
    of the step (drag and every other force included), which a contact model cannot see:
      glide (Eq. 17):   F_f = -N (eta_fp u_t/|u_t| + n_w),  N = F_ext . n_w > 0 the pressing force
                        (the n_w part is the normal reaction, supplied by the normal model)
-     stop (Eq. 18):    if the friction would reverse u_t within the step: u_p = 0 and all forces
+     stop (Eq. 18):    if the friction impulse of the step would stop the glide: u_p = 0 and all forces
                        cancelled: IMMOBILISED
      barrier:          an immobilised particle is released (GLIDING) only when the tangential
                        external force exceeds F_stick: by the fluid or by another particle's hit.

@@ -94,7 +94,7 @@ void FixFiltrationState::applyFibreContact(int i)
     Ft[k] = Fext[k] - N * n[k];
     vt[k] = v[k] - vn * n[k];
   }
-  const double Ft_mag = std::sqrt(dot(Ft, Ft)), vt_mag = std::sqrt(dot(vt, vt));
+  const double Ft_mag = std::sqrt(dot(Ft, Ft));
 
   if (s[i] == IMMOBILISED) {
     if (Ft_mag <= rec[C_FSTICK]) {                   // below the sticking barrier: stays
@@ -107,22 +107,22 @@ void FixFiltrationState::applyFibreContact(int i)
   }
   if (N <= 0.0) return;                              // not pressed on the wall: no friction
 
-  const double Ff = rec[C_ETA] * N;                  // Eq. 17, tangential part
-  double u[3] = {0.0, 0.0, 0.0};
-  const double *dir = vt_mag > 0.0 ? vt : Ft;
-  const double dir_mag = vt_mag > 0.0 ? vt_mag : Ft_mag;
-  if (dir_mag > 0.0)
-    for (int k = 0; k < 3; ++k) u[k] = dir[k] / dir_mag;
-  // Eq. 18: friction holds (static) and would reverse the glide within the coming step
-  const double m = atom->rmass[i];
-  const double speed_next = vt_mag + update->dt / m * (dot(Ft, u) - Ff);
-  if (Ft_mag <= Ff && speed_next <= 0.0) {
+  // Eq. 17-18 at velocity level: w is the glide velocity the step would give without friction;
+  // kinetic friction -eta N w/|w| opposes it (taking w rather than u_t keeps a large tangential
+  // push, e.g. an impact, from making friction reverse the glide); when the friction impulse of
+  // the step would stop the glide, the particle is immobilised (Eq. 18).
+  const double Ff = rec[C_ETA] * N;
+  const double dt_m = update->dt / atom->rmass[i];
+  double w[3];
+  for (int k = 0; k < 3; ++k) w[k] = vt[k] + dt_m * Ft[k];
+  const double w_mag = std::sqrt(dot(w, w));
+  if (w_mag <= dt_m * Ff) {
     s[i] = IMMOBILISED;
     capturedBy->vector_atom[i] = rec[C_WALLTYPE];
     hold(i);
     return;
   }
-  for (int k = 0; k < 3; ++k) f[k] -= Ff * u[k];
+  for (int k = 0; k < 3; ++k) f[k] -= Ff * w[k] / w_mag;
 }
 
 void FixFiltrationState::pre_final_integrate()

@@ -9,7 +9,7 @@
      - an immobilised particle is held: u_p = 0, all forces cancelled (paper Eq. 18), unless it
        touches a fibre-model wall and the tangential external force exceeds F_stick (blow-off);
      - a particle pressed on a fibre-model wall glides with friction -eta N u_t/|u_t| (Eq. 17) and
-       is immobilised when that friction would reverse its glide within the step (Eq. 18).
+       is immobilised when the friction impulse of the step would stop its glide (Eq. 18).
 
    Global vector (f_ID[k]): [1] mobile, [2] gliding, [3] immobilised, [3 + t] immobilised by a
    surface of atom type t (t = 1..ntypes): the capture count per wall or fibre type.
