@@ -2,9 +2,9 @@
 
 Scene: particles settle (gravity with linear damping, terminal velocity V_t) onto a fibre in a
 periodic cell, with fibre adhesion (glide, stick) and particle contacts. For each model the
-largest stable time step is searched on a 1000-particle version (doubling dt until particles
-overlap the fibre by more than half a radius or move faster than 3 V_t), then 10 000 particles are
-simulated for the same physical time at half that step. Reported: the largest stable steps and
+largest stable time step is searched on 1000 particles released just above the fibre (doubling
+dt until particles overlap the fibre by more than half a radius or move faster than 3 V_t), then
+10 000 particles are simulated for the same physical time (0.2 s) at half that step. Reported: the largest stable steps and
 their ratio, wall times and their ratio, captured counts and their difference.
 """
 import math
@@ -20,8 +20,10 @@ GAMMA = 3 * math.pi * 1.8e-5 * D             # Stokes drag of air: tau = m/gamma
 MASS = RHO * math.pi / 6 * D**3
 VT = MASS * G / GAMMA
 A = 2.5e-5                                    # fibre radius
-W, H, DEPTH = 2.0e-4, 6.0e-4, 1.0e-4          # periodic x, height y, periodic z
-T_PHYS = 0.03                                 # s: release, settle, deposit
+W, H, DEPTH = 4.0e-4, 3.0e-3, 1.0e-4          # periodic x, height y, periodic z
+Y_RELEASE = H / 2 + A + 2 * D                  # release band starts just above the fibre
+SEARCH = dict(n=1000, t=0.02, band=8.0e-5)     # stability search: a thin band, impacts at once
+FULL = dict(n=10000, t=0.2, band=H - D - Y_RELEASE)   # the compared runs: ~9 % solid fraction
 
 MODELS = {
     "impulse": ("model impulse tangential off", "model impulse tangential off cohesion fibre"),
@@ -67,19 +69,24 @@ compute gapmin all reduce min v_gap
 thermo_style custom step atoms c_vmax c_gapmin f_state[3]
 thermo {every}
 thermo_modify lost ignore norm no
+run 1
+variable natoms equal count(all)
+variable n0 equal ${{natoms}}
 run {steps}
 variable captured equal f_state[3]
+variable injected equal ${{n0}}
 """
 
 
-def run_scene(tmp_path, model, n, dt):
+def run_scene(tmp_path, model, scene, dt):
     pair, wall = MODELS[model]
-    steps = int(round(T_PHYS / dt))
+    steps = int(round(scene["t"] / dt))
     text = DECK.format(W=W, H=H, DEPTH=DEPTH, skin=D, A=A, xf=W / 2, yf=H / 2, RHO=RHO, r=D / 2,
-                       ylo=H / 2 + A + 2 * D, yhi=H - D, vy=-VT, n=n, G=G, GAMMA=GAMMA, dt=dt,
+                       ylo=Y_RELEASE, yhi=Y_RELEASE + scene["band"], vy=-VT, n=scene["n"], G=G,
+                       GAMMA=GAMMA, dt=dt,
                        steps=steps, every=max(1, steps // 200), pair=pair, wall=wall)
     t0 = time.perf_counter()
-    rc, out, v = run_deck(tmp_path, text, report=("captured",))
+    rc, out, v = run_deck(tmp_path, text, report=("captured", "injected"))
     wall_time = time.perf_counter() - t0
     rows = [tuple(map(float, m.groups())) for m in
             re.finditer(r"^\s*(\d+)\s+(\d+)\s+(\S+)\s+(\S+)\s+(\S+)\s*$", out, re.M)]
@@ -87,13 +94,13 @@ def run_scene(tmp_path, model, n, dt):
     if bad: print("unstable rows", bad[:3])
     stable = rc == 0 and rows and all(
         math.isfinite(r[2]) and r[2] < 3 * VT and r[3] > -0.5 * D / 2 for r in rows)
-    return stable, wall_time, v.get("captured", float("nan"))
+    return stable, wall_time, v.get("captured", float("nan")), v.get("injected", 0)
 
 
 def largest_stable_dt(tmp_path, model, dt0):
     dt, best = dt0, None
     for k in range(12):
-        stable, _, _ = run_scene(tmp_path / f"{model}{k}", model, 1000, dt)
+        stable = run_scene(tmp_path / f"{model}{k}", model, SEARCH, dt)[0]
         if not stable:
             break
         best, dt = dt, 2 * dt
@@ -107,12 +114,12 @@ def test_impulse_vs_hertz_time_step(tmp_path):
     start = {"impulse": 0.01 * (D / 2) / VT, "hertz": 0.05 * dt_rayleigh}
     dts = {m: largest_stable_dt(tmp_path, m, start[m]) for m in MODELS}
     assert all(dts.values()), f"no stable step found: {dts}"
-    runs = {m: run_scene(tmp_path / f"{m}_full", m, 10000, 0.5 * dts[m]) for m in MODELS}
-    print(f"\nRayleigh time {dt_rayleigh:.3g} s, V_t {VT:.3g} m/s, {T_PHYS} s simulated, 10 000 particles")
+    runs = {m: run_scene(tmp_path / f"{m}_full", m, FULL, 0.5 * dts[m]) for m in MODELS}
+    print(f"\nRayleigh time {dt_rayleigh:.3g} s, V_t {VT:.3g} m/s, {FULL['t']} s simulated")
     for m in MODELS:
-        stable, wall, captured = runs[m]
+        stable, wall, captured, injected = runs[m]
         print(f"  {m:8s} largest stable dt {dts[m]:.3g} s, run at {0.5 * dts[m]:.3g} s: "
-              f"wall {wall:.1f} s, captured {captured:.0f}, stable {stable}")
+              f"wall {wall:.1f} s, injected {injected:.0f}, captured {captured:.0f}, stable {stable}")
     ratio_dt = dts["impulse"] / dts["hertz"]
     print(f"  time-step ratio impulse/hertz {ratio_dt:.1f}, wall-time ratio hertz/impulse "
           f"{runs['hertz'][1] / runs['impulse'][1]:.1f}, captured difference "

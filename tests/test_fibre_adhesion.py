@@ -78,35 +78,45 @@ velocity b set {v2} 0 0 units box
 
 
 GLIDE = """
-fix wall all wall/gran model impulse tangential off cohesion fibre primitive type 2 zplane 0.0
-create_atoms 1 single 0 0 {z0} units box
+fix wall all wall/gran model impulse tangential off cohesion fibre primitive type 2 {wall}
+create_atoms 1 single {pos} units box
 set atom 1 diameter {d} density {rho}
-velocity all set {u0} 0 0 units box
-fix grav all gravity {g} vector 0 0 -1
+velocity all set {vel} units box
+fix grav all gravity {g} vector {down}
 variable st equal f_filtrationState[1]
-variable px equal x[1]
+variable px equal {coord}[1]
 thermo_style custom step v_px v_st
 thermo 1
 """
+FIBRE_R = 2e-5
+SURFACES = {
+    # wall, start position (touching by 1 nm), glide velocity, gravity direction, glide coordinate
+    "plane": lambda d, u0: dict(wall="zplane 0.0", pos=f"0 0 {0.5 * d - 1e-9}", vel=f"{u0} 0 0",
+                                down="0 0 -1", coord="x"),
+    "fibre": lambda d, u0: dict(wall=f"zcylinder {FIBRE_R} 0 0", pos=f"0 {FIBRE_R + 0.5 * d - 1e-9} 0",
+                                vel=f"0 0 {u0}", down="0 -1 0", coord="z"),
+}
 
 
 @pytest.mark.validate
+@pytest.mark.parametrize("surface", sorted(SURFACES))
 @pytest.mark.parametrize("eta", [0.2, 0.5])
-def test_glide_stops_per_eq17_eq18(tmp_path, check, eta):
-    """Pressed by gravity N = m g with initial glide u0: deceleration eta g (Eq. 17), at rest and
-    immobilised (Eq. 18) after t = u0/(eta g), having glided u0^2/(2 eta g); within 1 %."""
+def test_glide_stops_per_eq17_eq18(tmp_path, check, eta, surface):
+    """Pressed by gravity N = m g with initial glide u0 (on a plane; on top of a fibre, along its
+    axis): deceleration eta g (Eq. 17), at rest and immobilised (Eq. 18) after t = u0/(eta g),
+    having glided u0^2/(2 eta g); within 1 %."""
     d, u0, g, dt = 1e-5, 0.01, 9.81, 1e-6
     t_stop = u0 / (eta * g)
     steps = int(1.3 * t_stop / dt)
-    body = GLIDE.format(z0=0.5 * d - 1e-9, d=d, rho=RHO, u0=u0, g=g)
-    rc, out, v = run_deck(tmp_path, deck(body, eta=eta, dt=dt) + f"run {steps}\nvariable final_x equal x[1]\n",
-                          report=("final_x", "st"))
+    body = GLIDE.format(d=d, rho=RHO, g=g, **SURFACES[surface](d, u0))
+    rc, out, v = run_deck(tmp_path, deck(body, eta=eta, dt=dt) + f"run {steps}\nvariable final equal v_px\n",
+                          report=("final", "st"))
     assert rc == 0, out
     rows = [tuple(map(float, m.groups())) for m in
             re.finditer(r"^\s*(\d+)\s+(\S+)\s+(\S+)\s*$", out, re.M)]
     first_stuck = next(step for step, x, st in rows if st == 2.0)
-    check(f"glide distance eta={eta} [m]", u0**2 / (2 * eta * g), v["final_x"], 0.01, rel=True)
-    check(f"stop time eta={eta} [s]", t_stop, first_stuck * dt, 0.01, rel=True)
+    check(f"glide distance on {surface}, eta={eta} [m]", u0**2 / (2 * eta * g), v["final"], 0.01, rel=True)
+    check(f"stop time on {surface}, eta={eta} [s]", t_stop, first_stuck * dt, 0.01, rel=True)
     check("state after stop", 2.0, v["st"], 0.0)
 
 
@@ -197,7 +207,7 @@ def test_blow_off_by_impact(tmp_path, check, factor):
 
 @pytest.mark.unit
 def test_missing_fibre_friction_is_named(tmp_path):
-    body = GLIDE.format(z0=5e-6, d=1e-5, rho=RHO, u0=0.01, g=9.81)
+    body = GLIDE.format(d=1e-5, rho=RHO, g=9.81, **SURFACES["plane"](1e-5, 0.01))
     text = "\n".join(l for l in deck(body).splitlines() if "fibreFriction" not in l) + "\nrun 10\n"
     rc, out, _ = run_deck(tmp_path, text)
     assert rc == 1 and "ERROR" in out and "fibreFriction" in out, out[-800:]

@@ -66,3 +66,102 @@ def sangani_acrivos_square_factor(alpha):
 def square_array_pressure_drop(alpha, mu, face_velocity, depth, fibre_diameter):
     """Pressure drop of a square fibre array: dp/L = F/s^2 = 16 alpha mu U/(K d_f^2)."""
     return 16.0 * alpha * mu * face_velocity * depth / (sangani_acrivos_square_factor(alpha) * fibre_diameter**2)
+
+
+# --- single-fibre capture in the Kuwabara cell (DESIGN 5) --------------------------------------
+# Lengths in fibre radii a, velocities in the face velocity U, times in a/U. The cell radius is
+# b = alpha^-1/2; the flow is along +x, theta measured from +x (upstream is theta = pi).
+
+def kuwabara_f(r, alpha):
+    """Radial part of the Kuwabara stream function: psi/(U a) = sin(theta) f(r); f(1) = f'(1) = 0, f(b) = b."""
+    return ((1 - alpha / 2) / (2 * r) - (1 - alpha) * r / 2 - alpha * r**3 / 4 + r * math.log(r)) / kuwabara_factor(alpha)
+
+
+def kuwabara_df(r, alpha):
+    return (-(1 - alpha / 2) / (2 * r * r) - (1 - alpha) / 2 - 0.75 * alpha * r * r + math.log(r) + 1) / kuwabara_factor(alpha)
+
+
+def kuwabara_velocity(x, y, alpha):
+    """Fluid velocity (u_x, u_y) at (x, y): u_r = cos(theta) f/r, u_theta = -sin(theta) f'."""
+    r = math.hypot(x, y)
+    c, s = x / r, y / r
+    ur = c * kuwabara_f(r, alpha) / r
+    ut = -s * kuwabara_df(r, alpha)
+    return ur * c - ut * s, ur * s + ut * c
+
+
+def interception_efficiency(alpha, R):
+    """Exact interception in Kuwabara flow (inertia-free particles of radius R a): E_R = f(1 + R)."""
+    return kuwabara_f(1.0 + R, alpha)
+
+
+def interception_lee_liu(alpha, R):
+    """Lee & Liu approximation E_R = (1 - alpha) R^2 / (Ku (1 + R))."""
+    return (1 - alpha) * R * R / (kuwabara_factor(alpha) * (1 + R))
+
+
+def _captured(alpha, R, stk, y0):
+    """Integrate dv/dt = (u_f - v)/tau (tau = 2 Stk in a/U) from the cell boundary r = b at offset y0,
+    starting with the local fluid velocity; True if the centre reaches r = 1 + R (RK4)."""
+    b = alpha ** -0.5
+    tau = 2.0 * stk
+    x, y = -math.sqrt(max(b * b - y0 * y0, 0.0)), y0
+    vx, vy = kuwabara_velocity(x, y, alpha)
+    h = min(0.1 * tau, 0.01)
+    r_hit, t, t_end = 1.0 + R, 0.0, 50.0 * b + 50.0 * tau
+
+    def rhs(x, y, vx, vy):
+        ux, uy = kuwabara_velocity(x, y, alpha)
+        return vx, vy, (ux - vx) / tau, (uy - vy) / tau
+
+    while t < t_end:
+        k1 = rhs(x, y, vx, vy)
+        k2 = rhs(x + 0.5 * h * k1[0], y + 0.5 * h * k1[1], vx + 0.5 * h * k1[2], vy + 0.5 * h * k1[3])
+        k3 = rhs(x + 0.5 * h * k2[0], y + 0.5 * h * k2[1], vx + 0.5 * h * k2[2], vy + 0.5 * h * k2[3])
+        k4 = rhs(x + h * k3[0], y + h * k3[1], vx + h * k3[2], vy + h * k3[3])
+        x += h / 6 * (k1[0] + 2 * k2[0] + 2 * k3[0] + k4[0])
+        y += h / 6 * (k1[1] + 2 * k2[1] + 2 * k3[1] + k4[1])
+        vx += h / 6 * (k1[2] + 2 * k2[2] + 2 * k3[2] + k4[2])
+        vy += h / 6 * (k1[3] + 2 * k2[3] + 2 * k3[3] + k4[3])
+        t += h
+        r2 = x * x + y * y
+        if r2 <= r_hit * r_hit:
+            return True
+        if x > 0.0 or r2 > b * b * 1.0000001:      # passed the fibre, or left the cell
+            return False
+    return False
+
+
+def inertial_efficiency(alpha, R, stk, tol=1e-5):
+    """Single-fibre efficiency from trajectories in the Kuwabara cell: E = y_c / a, y_c the limiting
+    start offset on r = b (bisection). Tends to interception_efficiency(alpha, R) as Stk -> 0."""
+    if stk <= 0.0:
+        return interception_efficiency(alpha, R)
+    lo, hi = 0.0, alpha ** -0.5 * (1 - 1e-9)
+    if not _captured(alpha, R, stk, lo + 1e-12):
+        return 0.0
+    while hi - lo > tol:
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if _captured(alpha, R, stk, mid) else (lo, mid)
+    return 0.5 * (lo + hi)
+
+
+def critical_stokes_number(alpha, tol=1e-4):
+    """Smallest Stk at which point particles (R = 0) on the axis reach the fibre (bisection)."""
+    lo, hi = 0.01, 5.0
+    while hi - lo > tol:
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if _captured(alpha, 0.0, mid, 1e-12) else (mid, hi)
+    return 0.5 * (lo + hi)
+
+
+def stechkina_impaction(alpha, R, stk):
+    """Stechkina-Kirsch-Fuchs impaction correlation E_I = Stk J/(2 Ku^2), for information only
+    (DESIGN 5: exact Kuwabara trajectories give far smaller gains at Stk <= 0.3)."""
+    J = (29.6 - 28.0 * alpha**0.62) * R * R - 27.5 * R**2.8
+    return stk * J / (2.0 * kuwabara_factor(alpha) ** 2)
+
+
+def stokes_number(rho_p, d_p, U, mu, d_f):
+    """Stk = rho_p d_p^2 U / (18 mu d_f)."""
+    return rho_p * d_p * d_p * U / (18.0 * mu * d_f)
