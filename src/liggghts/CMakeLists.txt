@@ -61,9 +61,11 @@ configure_file(${STAGE}/modify.h.new ${STAGE}/modify.h COPYONLY)
 add_library(filtration_liggghts SHARED
   registrar.cpp
   fix_filtration_state.cpp
-  fix_filtration_boundary.cpp)
+  fix_filtration_boundary.cpp
+  fix_filtration_drag.cpp)
 target_include_directories(filtration_liggghts SYSTEM PUBLIC ${STAGE})
-target_include_directories(filtration_liggghts PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(filtration_liggghts PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${PROJECT_SOURCE_DIR}/coupling/core)   # header-only coupling core (drag laws)
 # -Wmaybe-uninitialized fires inside LIGGGHTS' own inlined templates (vector_liggghts.h), not our code
 target_compile_options(filtration_liggghts PRIVATE ${FILTRATION_WARNINGS} -Wno-maybe-uninitialized)
 target_link_libraries(filtration_liggghts PUBLIC ${LIGGGHTS_LIB} MPI::MPI_CXX)

@@ -1,0 +1,163 @@
+#include "fix_filtration_drag.h"
+
+#include <mpi.h>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include "atom.h"
+#include "error.h"
+#include "fix_property_atom.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace {
+constexpr const char *FLUID_VELOCITY = "filtrationFluidVelocity";
+}
+
+FixFiltrationDrag::FixFiltrationDrag(LAMMPS *lmp, int narg, char **arg)
+  : Fix(lmp, narg, arg), law(Filtration::DragLaw::stokes), mu(-1.0), rho_f(-1.0), coupled(false),
+    fluidVelocity(NULL), drag(NULL), nmax(0), maxRe(0.0)
+{
+  const char *usage = "fix filtration/drag law NAME mu MU rho_f RHO flow uniform UX UY UZ|coupled [buoyancy GX GY GZ]";
+  u_uniform[0] = u_uniform[1] = u_uniform[2] = 0.0;
+  g_buoyancy[0] = g_buoyancy[1] = g_buoyancy[2] = 0.0;
+  bool has_law = false, has_flow = false;
+  for (int i = 3; i < narg; ++i) {
+    const std::string key = arg[i];
+    auto need = [&](int n) {
+      if (i + n >= narg) error->all(FLERR, (std::string("fix filtration/drag: '") + key + "' needs " + std::to_string(n) + " value(s); usage: " + usage).c_str());
+    };
+    if (key == "law") {
+      need(1);
+      try { law = Filtration::dragLawFromName(arg[++i]); }
+      catch (const std::invalid_argument &e) { error->all(FLERR, (std::string("fix filtration/drag: ") + e.what()).c_str()); }
+      has_law = true;
+    } else if (key == "mu") { need(1); mu = force->numeric(FLERR, arg[++i]); }
+    else if (key == "rho_f") { need(1); rho_f = force->numeric(FLERR, arg[++i]); }
+    else if (key == "flow") {
+      need(1);
+      const std::string kind = arg[++i];
+      if (kind == "coupled") coupled = true;
+      else if (kind == "uniform") { need(3); for (int k = 0; k < 3; ++k) u_uniform[k] = force->numeric(FLERR, arg[++i]); }
+      else error->all(FLERR, "fix filtration/drag: flow must be 'uniform UX UY UZ' or 'coupled'");
+      has_flow = true;
+    } else if (key == "buoyancy") { need(3); for (int k = 0; k < 3; ++k) g_buoyancy[k] = force->numeric(FLERR, arg[++i]); }
+    else error->all(FLERR, (std::string("fix filtration/drag: unknown keyword '") + key + "'; usage: " + usage).c_str());
+  }
+  if (!has_law) error->all(FLERR, "fix filtration/drag: missing 'law NAME'");
+  if (!has_flow) error->all(FLERR, "fix filtration/drag: missing 'flow uniform UX UY UZ' or 'flow coupled'");
+  if (!(mu > 0.0)) error->all(FLERR, "fix filtration/drag: 'mu' (dynamic viscosity, Pa s) must be given and > 0");
+  if (!(rho_f >= 0.0)) error->all(FLERR, "fix filtration/drag: 'rho_f' (fluid density) must be given and >= 0");
+  if (!atom->rmass_flag || !atom->radius_flag) error->all(FLERR, "fix filtration/drag needs atom_style granular");
+  vector_flag = 1;
+  size_vector = 1;
+  global_freq = 1;
+  extvector = 0;
+}
+
+FixFiltrationDrag::~FixFiltrationDrag()
+{
+  memory->destroy(drag);
+}
+
+void FixFiltrationDrag::post_create()
+{
+  if (!coupled) return;
+  fluidVelocity = static_cast<FixPropertyAtom *>(modify->find_fix_property(FLUID_VELOCITY, "property/atom", "vector", 3, 0, style, false));
+  if (fluidVelocity) return;
+  const char *fixarg[] = {FLUID_VELOCITY, "all", "property/atom", FLUID_VELOCITY, "vector", "yes", "no", "no", "0", "0", "0"};
+  fluidVelocity = modify->add_fix_property_atom(11, const_cast<char **>(fixarg), style);
+}
+
+int FixFiltrationDrag::setmask()
+{
+  return PRE_INITIAL_INTEGRATE | PRE_FINAL_INTEGRATE;
+}
+
+void FixFiltrationDrag::init()
+{
+  // the state fix acts on the complete force, drag included: it must come after this fix
+  for (int i = 0; i < modify->nfix; ++i) {
+    if (modify->fix[i] == this) break;
+    if (std::strcmp(modify->fix[i]->style, "filtration/state") == 0)
+      error->all(FLERR, "fix filtration/drag must be defined before fix filtration/state");
+  }
+}
+
+void FixFiltrationDrag::setup(int)
+{
+  // the set-up forces carry no drag yet: nothing to subtract at the first half kick
+  if (atom->nmax > nmax) {
+    nmax = atom->nmax;
+    memory->destroy(drag);
+    memory->create(drag, nmax, 3, "filtration/drag:drag");
+  }
+  for (int i = 0; i < atom->nlocal; ++i) drag[i][0] = drag[i][1] = drag[i][2] = 0.0;
+}
+
+void FixFiltrationDrag::halfStep(bool subtract_previous)
+{
+  if (atom->nmax > nmax) {                       // atoms inserted since: their drag starts at 0
+    double **old = drag;
+    drag = NULL;
+    memory->create(drag, atom->nmax, 3, "filtration/drag:drag");
+    for (int i = 0; i < atom->nmax; ++i)
+      for (int k = 0; k < 3; ++k) drag[i][k] = i < nmax && old ? old[i][k] : 0.0;
+    memory->destroy(old);
+    nmax = atom->nmax;
+  }
+  const double h = 0.5 * update->dt;
+  double **v = atom->v, **f = atom->f;
+  const double *radius = atom->radius, *rmass = atom->rmass;
+  const int *mask = atom->mask;
+  double local_maxRe = 0.0;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    const double m = rmass[i], d = 2.0 * radius[i];
+    const double *uf = coupled ? fluidVelocity->array_atom[i] : u_uniform;
+    double Fo[3], rel[3];
+    for (int k = 0; k < 3; ++k) {
+      Fo[k] = f[i][k] - (subtract_previous ? drag[i][k] : 0.0);   // other forces of the step
+      rel[k] = uf[k] - v[i][k];
+    }
+    const double Re = rho_f * std::sqrt(rel[0] * rel[0] + rel[1] * rel[1] + rel[2] * rel[2]) * d / mu;
+    local_maxRe = std::max(local_maxRe, Re);
+    const double beta = 3.0 * M_PI * mu * d * Filtration::dragCorrection(law, Re);
+    const double volume = M_PI / 6.0 * d * d * d;
+    for (int k = 0; k < 3; ++k) {
+      const double Fb = -rho_f * volume * g_buoyancy[k];           // buoyancy
+      double Fd = Fb;
+      if (beta > 0.0) {
+        const double tau = m / beta;
+        const double a_other = (Fo[k] + Fb) / m;
+        const double Ue = uf[k] + tau * a_other;
+        // force taking v to Ue + (v - Ue) exp(-h/tau) in the coming half kick, less the others
+        Fd = m * (-std::expm1(-h / tau) * (Ue - v[i][k]) / h - a_other) + Fb;
+      }
+      f[i][k] = Fo[k] + Fd;
+      drag[i][k] = Fd;
+    }
+  }
+  MPI_Allreduce(&local_maxRe, &maxRe, 1, MPI_DOUBLE, MPI_MAX, world);
+}
+
+void FixFiltrationDrag::pre_final_integrate()
+{
+  halfStep(false);
+}
+
+void FixFiltrationDrag::pre_initial_integrate()
+{
+  halfStep(true);
+}
+
+double FixFiltrationDrag::compute_vector(int)
+{
+  return maxRe;
+}

@@ -1,0 +1,55 @@
+/* fix ID group filtration/drag law NAME mu MU rho_f RHO flow uniform UX UY UZ|coupled [buoyancy GX GY GZ]
+
+   Fluid force on the particles: drag F = 3 pi mu d_p phi(Re) (u_f - u_p) with a law of
+   coupling/core/drag_laws.h, and optionally buoyancy -rho_f V_p g.
+
+   Stiff drag (relaxation time tau = m/(3 pi mu d phi) far below dt: oil, small particles) is
+   integrated exactly: each half kick of the velocity-Verlet step gets the force that takes
+   u_p to U_e + (u_p - U_e) exp(-h/tau), h = dt/2, U_e = u_f + tau a_other, the exact solution
+   of du/dt = (u_f - u)/tau + a_other for the other forces of the step held constant. Any
+   dt/tau is stable and relaxation and terminal velocities are reproduced; the force is still
+   one force per step (the paper's rule), evaluated after all other forces (pre_final_integrate)
+   and again with the updated velocity before the next position update (pre_initial_integrate).
+
+   flow uniform: u_f given; flow coupled: u_f per particle in f_filtrationFluidVelocity, written
+   by the coupling layer. Define this fix before fix filtration/state (the state fix must see the
+   drag to decide glide and blow-off); the fix checks it.
+   Example: fix drag all filtration/drag law stokes mu 0.05 rho_f 850 flow uniform 1e-3 0 0 buoyancy 0 -9.81 0
+*/
+#ifndef FILTRATION_FIX_DRAG_H
+#define FILTRATION_FIX_DRAG_H
+
+#include "fix.h"
+#include "drag_laws.h"
+
+namespace LAMMPS_NS {
+
+class FixFiltrationDrag : public Fix
+{
+public:
+  FixFiltrationDrag(class LAMMPS *lmp, int narg, char **arg);
+  ~FixFiltrationDrag();
+  void post_create();
+  int setmask();
+  void init();
+  void setup(int vflag);
+  void pre_final_integrate();
+  void pre_initial_integrate();
+  double compute_vector(int n);
+
+private:
+  Filtration::DragLaw law;
+  double mu, rho_f;
+  bool coupled;
+  double u_uniform[3], g_buoyancy[3];
+  class FixPropertyAtom *fluidVelocity;
+  double **drag;          // drag force added in the last half step, per local atom
+  int nmax;
+  double maxRe;           // largest particle Reynolds number of the last evaluation
+
+  void halfStep(bool subtract_previous);
+};
+
+}  // namespace LAMMPS_NS
+
+#endif
