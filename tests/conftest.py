@@ -65,7 +65,7 @@ def pytest_terminal_summary(terminalreporter):
         tr.write_line(f"{test[:38]:38s} {name[:40]:40s} {ref:13.6g} {meas:13.6g} {rel:9.2e} {lim:9.2e} {t:7.2f}")
 
 
-def run_deck(tmp_path, text, report=(), np=1):
+def run_deck(tmp_path, text, report=(), np=1, timeout=300):
     """Run a LIGGGHTS deck text through the DEM driver (plugin loaded).
 
     Returns (exit code, combined output, {variable: value} for the names in report).
@@ -80,22 +80,24 @@ def run_deck(tmp_path, text, report=(), np=1):
     cmd = Launch(np).mpi_prefix() + [str(DEM_DRIVER), "-in", str(deck), "-log", "none"]
     if report:
         cmd += ["-report", ",".join(report), "-results", str(results)]
-    res = subprocess.run(cmd, capture_output=True, text=True, errors="replace", cwd=tmp_path, timeout=300)
+    res = subprocess.run(cmd, capture_output=True, text=True, errors="replace", cwd=tmp_path, timeout=timeout)
     values = json.loads(results.read_text()) if report and results.exists() else {}
     return res.returncode, res.stdout + res.stderr, values
 
 
+def deck_header(ntypes=2, boundary="f f f", half_size=1e-3, neighbor=None):
+    """The opening of every test deck: granular atoms in SI units in a cube [-h, h]^3."""
+    h = half_size
+    lines = ["atom_style granular", "atom_modify map array sort 0 0.0", f"boundary {boundary}", "newton off",
+             "communicate single vel yes", "units si", f"region box block {-h} {h} {-h} {h} {-h} {h} units box",
+             f"create_box {ntypes} box"]
+    if neighbor:
+        lines += [f"neighbor {neighbor} bin", "neigh_modify delay 0"]
+    return "\n".join(lines) + "\n"
+
+
 # A one-particle deck: walls and particles of the plugin's impulse model; {wall} and {extra} filled in.
-SINGLE_PARTICLE_DECK = """
-atom_style granular
-atom_modify map array sort 0 0.0
-boundary f f f
-newton off
-communicate single vel yes
-units si
-region box block -1e-3 1e-3 -1e-3 1e-3 -1e-3 1e-3 units box
-create_box 2 box
-fix m1 all property/global elasticity peratomtypepair 2 {E} {E} {E} {E}
+SINGLE_PARTICLE_DECK = deck_header() + """fix m1 all property/global elasticity peratomtypepair 2 {E} {E} {E} {E}
 fix wall all wall/gran model impulse tangential off {cohesion} primitive type 2 {wall}
 {extra}
 create_atoms 1 single {x} {y} {z} units box

@@ -4,7 +4,7 @@ Scene: particles settle (gravity with linear damping, terminal velocity V_t) ont
 periodic cell, with fibre adhesion (glide, stick) and particle contacts. For each model the
 largest stable time step is searched on 1000 particles released just above the fibre (doubling
 dt until particles overlap the fibre by more than half a radius or move faster than 3 V_t), then
-10 000 particles are simulated for the same physical time (0.2 s) at half that step. Reported: the largest stable steps and
+10 000 particles are simulated for the same physical time (0.1 s) at half that step. Reported: the largest stable steps and
 their ratio, wall times and their ratio, captured counts and their difference.
 """
 import math
@@ -23,7 +23,7 @@ A = 2.5e-5                                    # fibre radius
 W, H, DEPTH = 4.0e-4, 3.0e-3, 1.0e-4          # periodic x, height y, periodic z
 Y_RELEASE = H / 2 + A + 2 * D                  # release band starts just above the fibre
 SEARCH = dict(n=1000, t=0.02, band=8.0e-5)     # stability search: a thin band, impacts at once
-FULL = dict(n=10000, t=0.2, band=H - D - Y_RELEASE)   # the compared runs: ~9 % solid fraction
+FULL = dict(n=10000, t=0.1, band=7.0e-4)      # the compared runs: ~19 % solid fraction, all settle
 
 MODELS = {
     "impulse": ("model impulse tangential off", "model impulse tangential off cohesion fibre"),
@@ -86,7 +86,7 @@ def run_scene(tmp_path, model, scene, dt):
                        GAMMA=GAMMA, dt=dt,
                        steps=steps, every=max(1, steps // 200), pair=pair, wall=wall)
     t0 = time.perf_counter()
-    rc, out, v = run_deck(tmp_path, text, report=("captured", "injected"))
+    rc, out, v = run_deck(tmp_path, text, report=("captured", "injected"), timeout=3000)
     wall_time = time.perf_counter() - t0
     rows = [tuple(map(float, m.groups())) for m in
             re.finditer(r"^\s*(\d+)\s+(\d+)\s+(\S+)\s+(\S+)\s+(\S+)\s*$", out, re.M)]

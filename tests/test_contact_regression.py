@@ -12,23 +12,12 @@ from pathlib import Path
 
 import pytest
 
-from conftest import run_deck
+from conftest import deck_header, run_deck
 
 REFERENCE = Path(__file__).parent / "reference" / "contact_forces.json"
 RHO, D, DT = 2500.0, 1.0e-5, 1.0e-6
 
-BASE = """
-atom_style granular
-atom_modify map array sort 0 0.0
-boundary f f f
-newton off
-communicate single vel yes
-units si
-region box block -1e-3 1e-3 -1e-3 1e-3 -1e-3 1e-3 units box
-create_box 2 box
-neighbor 2e-5 bin
-neigh_modify delay 0
-fix m1 all property/global elasticity peratomtypepair 2 0.5 0.5 0.5 0.5
+BASE = deck_header(neighbor=2e-5) + """fix m1 all property/global elasticity peratomtypepair 2 0.5 0.5 0.5 0.5
 fix m2 all property/global fibreFriction peratomtypepair 2 0.3 0.3 0.3 0.3
 fix m3 all property/global stickingForce peratomtypepair 2 1e-9 1e-9 1e-9 1e-9
 fix m4 all property/global youngsModulus peratomtype 1e7 1e7

@@ -5,21 +5,12 @@ import re
 
 import pytest
 
-from conftest import run_deck
+from conftest import deck_header, run_deck
 
 MU, RHO_F, RHO_P, D = 0.05, 850.0, 2500.0, 1.0e-5
 TAU = RHO_P * D * D / (18 * MU)                      # Stokes relaxation time, 2.8e-6 s here
 
-DECK = """
-atom_style granular
-atom_modify map array sort 0 0.0
-boundary p p p
-newton off
-communicate single vel yes
-units si
-region box block -1 1 -1 1 -1 1 units box
-create_box 1 box
-pair_style none
+DECK = deck_header(ntypes=1, boundary="p p p", half_size=1.0) + """pair_style none
 create_atoms 1 single 0 0 0 units box
 set atom 1 diameter {d} density {rho_p}
 velocity all set 0 0 0 units box

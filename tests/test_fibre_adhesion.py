@@ -4,21 +4,10 @@ import re
 
 import pytest
 
-from conftest import run_deck
+from conftest import deck_header, run_deck
 
 RHO = 2500.0
-HEADER = """
-atom_style granular
-atom_modify map array sort 0 0.0
-boundary f f f
-newton off
-communicate single vel yes
-units si
-region box block -1e-3 1e-3 -1e-3 1e-3 -1e-3 1e-3 units box
-create_box 2 box
-neighbor 2e-5 bin
-neigh_modify delay 0
-fix m1 all property/global elasticity peratomtypepair 2 {E} {E} {E} {E}
+HEADER = deck_header(neighbor=2e-5) + """fix m1 all property/global elasticity peratomtypepair 2 {E} {E} {E} {E}
 fix m2 all property/global fibreFriction peratomtypepair 2 {eta} {eta} {eta} {eta}
 fix m3 all property/global stickingForce peratomtypepair 2 {fstick} {fstick} {fstick} {fstick}
 pair_style gran model impulse tangential off
@@ -213,16 +202,7 @@ def test_missing_fibre_friction_is_named(tmp_path):
     assert rc == 1 and "ERROR" in out and "fibreFriction" in out, out[-800:]
 
 
-COUNTS = """
-atom_style granular
-atom_modify map array sort 0 0.0
-boundary f f f
-newton off
-communicate single vel yes
-units si
-region box block -1e-3 1e-3 -1e-3 1e-3 -1e-3 1e-3 units box
-create_box 3 box
-fix m1 all property/global elasticity peratomtypepair 3 0 0 0 0 0 0 0 0 0
+COUNTS = deck_header(ntypes=3) + """fix m1 all property/global elasticity peratomtypepair 3 0 0 0 0 0 0 0 0 0
 fix state all filtration/state
 fix low all wall/gran model impulse tangential off cohesion capture primitive type 2 zplane -1e-4
 fix high all wall/gran model impulse tangential off cohesion capture primitive type 3 zplane 1e-4
