@@ -1,0 +1,45 @@
+/* FluidField: what the coupling core needs from a fluid solver, and nothing more.
+
+   Implemented by the OpenFOAM adapter (src/openfoam) and, for tests, by analytic fields
+   (cartesian_field.h). Cells are local indices of the rank that owns them; -1: not on this rank.
+   Momentum sources are kinematic (per unit fluid mass, like the solver's particleKsp [1/s] and
+   particleForce [m/s2]); the deposit field is the Darcy model's depot or solid fraction.
+*/
+#ifndef FILTRATION_FLUID_FIELD_H
+#define FILTRATION_FLUID_FIELD_H
+
+#include <vector>
+#include "auxiliary_points.h"
+
+namespace Filtration {
+
+class FluidField
+{
+public:
+  virtual ~FluidField() = default;
+
+  //- Cell containing x, searched from hint first (the particle's last cell); -1 if none here.
+  virtual long locate(const Vec3 &x, long hint) const = 0;
+  virtual Vec3 velocity(long cell, const Vec3 &x) const = 0;
+  virtual double pressure(long cell, const Vec3 &x) const = 0;        // [Pa]
+  virtual double cellVolume(long cell) const = 0;
+  virtual double cellSize(long cell) const = 0;                        // cube root of the volume
+  virtual Vec3 cellCentre(long cell) const = 0;
+  virtual long nCells() const = 0;
+  virtual double density() const = 0;
+
+  //- Cells overlapping the axis-aligned box [lo, hi] on this rank.
+  virtual std::vector<long> cellsInBox(const Vec3 &lo, const Vec3 &hi) const = 0;
+  //- Fraction of a cell's volume inside the sphere (centre, radius).
+  virtual double sphereOverlapFraction(long cell, const Vec3 &centre, double radius) const = 0;
+
+  //- Momentum source of the particles in a cell: -Ksp U + F (kinematic), accumulated.
+  virtual void addMomentumSource(long cell, double Ksp, const Vec3 &F) = 0;
+  virtual void clearMomentumSource() = 0;
+  //- Deposit (depot or solid fraction) of a cell, replaced.
+  virtual void setDeposit(long cell, double value) = 0;
+};
+
+}  // namespace Filtration
+
+#endif
