@@ -30,6 +30,13 @@ def test_bad_value_is_named(setting, key):
     assert key in res.stderr
 
 
+@pytest.mark.unit
+def test_bad_word_lists_choices():
+    res = run_launcher("run", "darcyBlock", "--set", "mode=sponge")
+    assert res.returncode == 2
+    assert "sponge" in res.stderr and "kozenyCarman" in res.stderr
+
+
 @pytest.mark.e2e
 def test_results_contract_and_no_overwrite(tmp_path):
     out = tmp_path / "run"

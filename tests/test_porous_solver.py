@@ -22,12 +22,12 @@ def test_channel_poiseuille(tmp_path, check):
 
 @pytest.mark.e2e
 @pytest.mark.validate
-@pytest.mark.parametrize("mode", [0, 1], ids=["depot", "kozenyCarman"])
+@pytest.mark.parametrize("mode", ["depot", "kozenyCarman"])
 def test_darcy_block(tmp_path, check, mode):
     """Porous block: dp = mu U L/k within 0.5 % (depot: mu/k = C; Kozeny-Carman k(phi, d))."""
     res = run_case("darcyBlock", tmp_path / "run", f"mode={mode}")
     p = res["parameters"]
-    k = p["mu"] / p["C"] if mode == 0 else references.kozeny_carman_permeability(
+    k = p["mu"] / p["C"] if mode == "depot" else references.kozeny_carman_permeability(
         p["particle_diameter"], p["solid_fraction"])
     ref = references.darcy_pressure_drop(p["mu"], p["U"], p["block_length"], k)
     assert res["reference_pressure_drop_pa"] == pytest.approx(ref, rel=1e-12)

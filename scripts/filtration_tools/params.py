@@ -21,12 +21,17 @@ class Param:
     hi: Optional[float] = None
     lo_open: bool = False
     hi_open: bool = False
+    choices: tuple = ()               # the valid words of a text parameter
 
     @property
     def kind(self):
         return type(self.default)
 
     def parse(self, text):
+        if self.kind is str:
+            if text not in self.choices:
+                raise UsageError(f"parameter '{self.name}': '{text}' is not one of {', '.join(self.choices)}")
+            return text
         try:
             if self.kind is bool:
                 low = str(text).lower()
@@ -43,7 +48,7 @@ class Param:
         return value
 
     def check(self, value):
-        if self.kind is bool:
+        if self.kind in (bool, str):
             return
         bad_lo = self.lo is not None and (value <= self.lo if self.lo_open else value < self.lo)
         bad_hi = self.hi is not None and (value >= self.hi if self.hi_open else value > self.hi)

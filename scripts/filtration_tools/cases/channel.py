@@ -3,7 +3,7 @@
 References: dp = 12 mu U L / H^2 and centreline velocity 1.5 U (references.poiseuille_slot).
 """
 from .. import references
-from ..params import Param, positive
+from ..params import Param, UsageError, positive
 from .base import Case
 from .flow_common import FLUID, SOLVER, flow_outputs, solver_parameters
 from .foam import prepare_case, read_internal_field, read_pressure_drop, run_app, run_solver
@@ -20,7 +20,6 @@ PARAMETERS = [
 
 
 def derive(v):
-    from ..params import UsageError
     if v["cells"] % 2:
         raise UsageError("cells must be even (two graded halves)")
     e = dict(v)

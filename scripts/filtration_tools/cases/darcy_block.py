@@ -9,9 +9,8 @@ from .base import Case
 from .flow_common import FLUID, SOLVER, flow_outputs, solver_parameters
 from .foam import prepare_case, read_pressure_drop, run_app, run_solver
 
-MODES = ("depot", "kozenyCarman")
 PARAMETERS = [
-    Param("mode", 0, "-", "Darcy model: 0 depot (paper), 1 kozenyCarman", lo=0, hi=1),
+    Param("mode", "depot", "-", "Darcy model: depot (paper) or kozenyCarman", choices=("depot", "kozenyCarman")),
     positive("block_length", 1.0e-3, "m", "porous block length L (between two clear blocks as long)"),
     positive("U", 1.0e-3, "m/s", "inlet velocity"),
     positive("C", 1.0e6, "kg/(m^3 s)", "depot mode: grad(p) = C depot u"),
@@ -27,9 +26,9 @@ PARAMETERS = [
 def derive(v):
     if v["cells"] % 3:
         raise UsageError("cells must be a multiple of 3 (block faces on cell faces)")
-    if v["mode"] == 1 and not 0.0 < v["solid_fraction"] < 0.95:
+    if v["mode"] == "kozenyCarman" and not 0.0 < v["solid_fraction"] < 0.95:
         raise UsageError("solid_fraction must lie in (0, 0.95) for kozenyCarman")
-    e = dict(v, darcy_model=MODES[v["mode"]])
+    e = dict(v, darcy_model=v["mode"])
     e.update(solver_parameters(v, 3 * v["block_length"]))
     return e
 
