@@ -1,12 +1,21 @@
 #include "dem_host.h"
 
+#include <algorithm>
 #include <stdexcept>
+#include <string>
 #include <vector>
+#include "atom.h"
 #include "error.h"
+#include "fix_property_atom.h"
+#include "modify.h"
+#include "particle_state.h"
+#include "update.h"
 #include "input.h"
 #include "lammps.h"
 #include "registrar.h"
 #include "variable.h"
+
+using namespace Filtration;
 
 namespace Filtration {
 
@@ -52,6 +61,70 @@ double DemHost::variable(const std::string &name)
     lmp_->error->all(FLERR, msg.c_str());
   }
   return lmp_->input->variable->compute_equal(index);
+}
+
+LAMMPS_NS::FixPropertyAtom *DemHost::property(const char *name, int ncomponents) const
+{
+  return static_cast<LAMMPS_NS::FixPropertyAtom *>(lmp_->modify->find_fix_property(
+      name, "property/atom", ncomponents == 1 ? "scalar" : "vector", ncomponents == 1 ? 0 : ncomponents, 0,
+      "coupling", false));
+}
+
+int DemHost::nLocal() const { return lmp_->atom->nlocal; }
+long DemHost::tag(int i) const { return lmp_->atom->tag[i]; }
+Vec3 DemHost::position(int i) const { const double *x = lmp_->atom->x[i]; return {x[0], x[1], x[2]}; }
+Vec3 DemHost::velocity(int i) const { const double *v = lmp_->atom->v[i]; return {v[0], v[1], v[2]}; }
+double DemHost::radius(int i) const { return lmp_->atom->radius[i]; }
+double DemHost::mass(int i) const { return lmp_->atom->rmass[i]; }
+double DemHost::timestep() const { return lmp_->update->dt; }
+
+int DemHost::state(int i) const
+{
+  LAMMPS_NS::FixPropertyAtom *s = property(STATE_PROPERTY, 1);
+  return s ? static_cast<int>(s->vector_atom[i]) : MOBILE;
+}
+
+void DemHost::setFluidVelocity(int i, const Vec3 &u)
+{
+  LAMMPS_NS::FixPropertyAtom *p = property("filtrationFluidVelocity", 3);
+  if (!p) lmp_->error->all(FLERR, "coupling: the deck needs 'fix ... filtration/drag ... flow coupled'");
+  for (int k = 0; k < 3; ++k) p->array_atom[i][k] = u[k];
+}
+
+Vec3 DemHost::takeDragImpulse(int i)
+{
+  LAMMPS_NS::FixPropertyAtom *p = property("filtrationDragImpulse", 3);
+  if (!p) lmp_->error->all(FLERR, "coupling: the deck needs 'fix ... filtration/drag ... flow coupled'");
+  Vec3 J = {p->array_atom[i][0], p->array_atom[i][1], p->array_atom[i][2]};
+  p->array_atom[i][0] = p->array_atom[i][1] = p->array_atom[i][2] = 0.0;
+  return J;
+}
+
+void DemHost::run(long steps)
+{
+  command("run " + std::to_string(steps) + " pre yes post no");
+}
+
+long DemHost::remove(const std::vector<long> &tags)
+{
+  // every rank must issue the same commands: gather the (few) tags everywhere first
+  int nprocs = 1, local = static_cast<int>(tags.size());
+  MPI_Comm_size(lmp_->world, &nprocs);
+  std::vector<int> counts(nprocs), offsets(nprocs, 0);
+  MPI_Allgather(&local, 1, MPI_INT, counts.data(), 1, MPI_INT, lmp_->world);
+  for (int r = 1; r < nprocs; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
+  const int total = offsets[nprocs - 1] + counts[nprocs - 1];
+  if (total == 0) return 0;
+  std::vector<long> all(total);
+  MPI_Allgatherv(tags.data(), local, MPI_LONG, all.data(), counts.data(), offsets.data(), MPI_LONG, lmp_->world);
+  for (int k = 0; k < total; k += 200) {
+    std::string ids;
+    for (int j = k; j < std::min(total, k + 200); ++j) ids += " " + std::to_string(all[j]);
+    command("group filtration_gone id" + ids);
+  }
+  command("delete_atoms group filtration_gone compress no");
+  command("group filtration_gone delete");
+  return total;
 }
 
 }  // namespace Filtration

@@ -11,8 +11,9 @@
 #include <mpi.h>
 #include <string>
 #include <vector>
+#include "core/auxiliary_points.h"
 
-namespace LAMMPS_NS { class LAMMPS; }
+namespace LAMMPS_NS { class LAMMPS; class FixPropertyAtom; }
 
 namespace Filtration {
 
@@ -32,8 +33,25 @@ public:
 
   LAMMPS_NS::LAMMPS *lammps() { return lmp_; }
 
+  // The particles this rank owns, as the coupling layer sees them (index 0 .. nLocal()-1; valid
+  // until the next run, which may migrate or remove particles).
+  int nLocal() const;
+  long tag(int i) const;
+  Vec3 position(int i) const;
+  Vec3 velocity(int i) const;
+  double radius(int i) const;
+  double mass(int i) const;
+  int state(int i) const;                          // particle_state.h; MOBILE without fix filtration/state
+  void setFluidVelocity(int i, const Vec3 &u);     // needs fix filtration/drag ... flow coupled
+  Vec3 takeDragImpulse(int i);                     // drag impulse since the last call, then reset
+  double timestep() const;
+  void run(long steps);
+  //- Remove particles by tag (all ranks call it); returns how many were removed in all.
+  long remove(const std::vector<long> &tags);
+
 private:
   LAMMPS_NS::LAMMPS *lmp_;
+  class LAMMPS_NS::FixPropertyAtom *property(const char *name, int ncomponents) const;
 };
 
 }  // namespace Filtration

@@ -1,10 +1,12 @@
 /* Momentum source of the particles for the fluid, split into an implicit and an explicit part.
 
-   A particle with drag coefficient beta (F_p = beta (u_f - u_p)) in cell c of volume V gives
-       Ksp_c += beta / (rho V)         [1/s]    implicit: the solver adds -Ksp U
-       F_c   += beta u_p / (rho V)     [m/s2]   explicit
-   so the fluid receives rho V (-Ksp u_f + F) = -beta (u_f - u_p) = -F_p: momentum is conserved
-   between the phases exactly when the fluid velocity of the cell is the one the drag used.
+   A particle in cell c (volume V) that received the mean drag force D over the coupling interval
+   (drag-law coefficient beta, fluid velocity u at the particle) gives
+       Ksp_c += beta / (rho V)                [1/s]    implicit: the solver adds -Ksp U
+       F_c   += (beta u - D) / (rho V)        [m/s2]   explicit remainder
+   so the fluid receives rho V (-Ksp u + F) = -D: the phases exchange exactly opposite momentum
+   at the velocity field the drag used, and the implicit part keeps the fluid solve stable when
+   the particle load is high.
 */
 #ifndef FILTRATION_MOMENTUM_EXCHANGE_H
 #define FILTRATION_MOMENTUM_EXCHANGE_H
@@ -16,17 +18,20 @@ namespace Filtration {
 
 struct ParticleDrag
 {
-  long cell;        // owning cell (-1: not on this rank's mesh; skipped)
-  double beta;      // drag coefficient [kg/s]
-  Vec3 velocity;    // particle velocity [m/s]
+  long cell;            // owning cell (-1: not on this rank's mesh; skipped)
+  double beta;          // drag-law coefficient 3 pi mu d phi(Re) [kg/s]
+  Vec3 fluidVelocity;   // u at the particle [m/s]
+  Vec3 meanDrag;        // D: drag impulse over the interval / interval [N]
 };
 
 inline void addParticleMomentumSource(FluidField &fluid, const std::vector<ParticleDrag> &particles)
 {
   for (const ParticleDrag &p : particles) {
     if (p.cell < 0) continue;
-    const double scale = p.beta / (fluid.density() * fluid.cellVolume(p.cell));
-    fluid.addMomentumSource(p.cell, scale, {scale * p.velocity[0], scale * p.velocity[1], scale * p.velocity[2]});
+    const double rhoV = fluid.density() * fluid.cellVolume(p.cell);
+    Vec3 F;
+    for (int k = 0; k < 3; ++k) F[k] = (p.beta * p.fluidVelocity[k] - p.meanDrag[k]) / rhoV;
+    fluid.addMomentumSource(p.cell, p.beta / rhoV, F);
   }
 }
 

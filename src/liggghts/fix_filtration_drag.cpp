@@ -18,11 +18,12 @@ using namespace FixConst;
 
 namespace {
 constexpr const char *FLUID_VELOCITY = "filtrationFluidVelocity";
+constexpr const char *DRAG_IMPULSE = "filtrationDragImpulse";
 }
 
 FixFiltrationDrag::FixFiltrationDrag(LAMMPS *lmp, int narg, char **arg)
   : Fix(lmp, narg, arg), law(Filtration::DragLaw::stokes), mu(-1.0), rho_f(-1.0), coupled(false),
-    fluidVelocity(NULL), drag(NULL), nmax(0), maxRe(0.0)
+    fluidVelocity(NULL), dragImpulse(NULL), drag(NULL), nmax(0), maxRe(0.0)
 {
   const char *usage = "fix filtration/drag law NAME mu MU rho_f RHO flow uniform UX UY UZ|coupled [buoyancy GX GY GZ]";
   u_uniform[0] = u_uniform[1] = u_uniform[2] = 0.0;
@@ -69,10 +70,14 @@ FixFiltrationDrag::~FixFiltrationDrag()
 void FixFiltrationDrag::post_create()
 {
   if (!coupled) return;
-  fluidVelocity = static_cast<FixPropertyAtom *>(modify->find_fix_property(FLUID_VELOCITY, "property/atom", "vector", 3, 0, style, false));
-  if (fluidVelocity) return;
-  const char *fixarg[] = {FLUID_VELOCITY, "all", "property/atom", FLUID_VELOCITY, "vector", "yes", "no", "no", "0", "0", "0"};
-  fluidVelocity = modify->add_fix_property_atom(11, const_cast<char **>(fixarg), style);
+  auto vectorProperty = [&](const char *name) {
+    FixPropertyAtom *p = static_cast<FixPropertyAtom *>(modify->find_fix_property(name, "property/atom", "vector", 3, 0, style, false));
+    if (p) return p;
+    const char *fixarg[] = {name, "all", "property/atom", name, "vector", "yes", "no", "no", "0", "0", "0"};
+    return modify->add_fix_property_atom(11, const_cast<char **>(fixarg), style);
+  };
+  fluidVelocity = vectorProperty(FLUID_VELOCITY);
+  dragImpulse = vectorProperty(DRAG_IMPULSE);
 }
 
 int FixFiltrationDrag::setmask()
@@ -142,6 +147,7 @@ void FixFiltrationDrag::halfStep(bool subtract_previous)
       }
       f[i][k] = Fo[k] + Fd;
       drag[i][k] = Fd;
+      if (dragImpulse) dragImpulse->array_atom[i][k] += (Fd - Fb) * h;   // drag only, not buoyancy
     }
   }
   MPI_Allreduce(&local_maxRe, &maxRe, 1, MPI_DOUBLE, MPI_MAX, world);

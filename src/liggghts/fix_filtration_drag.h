@@ -12,7 +12,9 @@
    and again with the updated velocity before the next position update (pre_initial_integrate).
 
    flow uniform: u_f given; flow coupled: u_f per particle in f_filtrationFluidVelocity, written
-   by the coupling layer. Define this fix before fix filtration/state (the state fix must see the
+   by the coupling layer, which also reads the drag impulse accumulated per particle in
+   f_filtrationDragImpulse (sum of F_drag h) and resets it, so the fluid gets exactly minus the
+   momentum the particles received. Define this fix before fix filtration/state (the state fix must see the
    drag to decide glide and blow-off); the fix checks it.
    Example: fix drag all filtration/drag law stokes mu 0.05 rho_f 850 flow uniform 1e-3 0 0 buoyancy 0 -9.81 0
 */
@@ -43,6 +45,7 @@ private:
   bool coupled;
   double u_uniform[3], g_buoyancy[3];
   class FixPropertyAtom *fluidVelocity;
+  class FixPropertyAtom *dragImpulse;   // coupled: drag impulse accumulated for the coupling layer
   double **drag;          // drag force added in the last half step, per local atom
   int nmax;
   double maxRe;           // largest particle Reynolds number of the last evaluation

@@ -30,9 +30,11 @@ TEST(MomentumExchange, FluidReceivesMinusTheParticleDragToRoundOff)
   Vec3 onParticles = {0, 0, 0};
   for (int i = 0; i < 1000; ++i) {
     const Vec3 x = {pos(rng), pos(rng), pos(rng)}, v = {vel(rng), vel(rng), vel(rng)};
-    const ParticleDrag p{fluid.locate(x, -1), beta(rng), v};
-    particles.push_back(p);
-    for (int k = 0; k < 3; ++k) onParticles[k] += p.beta * (U[k] - v[k]);
+    const double b = beta(rng);
+    // mean drag a little off beta (u - v), as the exact stiff integration gives
+    const Vec3 D = {0.9 * b * (U[0] - v[0]), 0.9 * b * (U[1] - v[1]), 0.9 * b * (U[2] - v[2])};
+    particles.push_back({fluid.locate(x, -1), b, U, D});
+    for (int k = 0; k < 3; ++k) onParticles[k] += D[k];
   }
   addParticleMomentumSource(fluid, particles);
   for (int k = 0; k < 3; ++k) {

@@ -1,0 +1,87 @@
+// Coupler on LIGGGHTS (DemHost) and an analytic uniform flow (CartesianField): particles outside
+// the fluid are removed and counted, particles relax to the flow with stiff drag, and the fluid
+// receives exactly minus the momentum the particles gained.
+#include <gtest/gtest.h>
+#include <mpi.h>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+#include "cartesian_field.h"
+#include "coupler.h"
+#include "dem_host.h"
+
+using namespace Filtration;
+
+TEST(Coupler, UniformFlowRelaxationConservationAndRemoval)
+{
+  const double mu = 0.05, rho_f = 850.0, rho_p = 2500.0, d = 1e-5;
+  const double tau = rho_p * d * d / (18 * mu), dt = 10 * tau;
+  const Vec3 U = {0.01, -0.004, 0.002};
+  DemHost dem(MPI_COMM_WORLD, {"-log", "none", "-screen", "none"});
+  for (const std::string &line :
+       {std::string("atom_style granular"), std::string("atom_modify map array sort 0 0.0"),
+        std::string("boundary f f f"), std::string("newton off"), std::string("communicate single vel yes"),
+        std::string("units si"), std::string("region box block -1e-3 2e-3 -1e-3 2e-3 -1e-3 2e-3 units box"),
+        std::string("create_box 1 box"), std::string("pair_style none")})
+    dem.command(line);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> pos(1e-4, 9e-4);
+  for (int i = 0; i < 20; ++i)
+    dem.command("create_atoms 1 single " + std::to_string(pos(rng)) + " " + std::to_string(pos(rng)) + " " +
+                std::to_string(pos(rng)) + " units box");
+  dem.command("create_atoms 1 single 1.5e-3 5e-4 5e-4 units box");          // outside the fluid
+  dem.command("set type 1 diameter " + std::to_string(d) + " density " + std::to_string(rho_p));
+  dem.command("fix drag all filtration/drag law stokes mu " + std::to_string(mu) + " rho_f " +
+              std::to_string(rho_f) + " flow coupled");
+  dem.command("fix integrate all nve/sphere");
+  dem.command("timestep " + std::to_string(dt));
+
+  CartesianField fluid({0, 0, 0}, {1e-3, 1e-3, 1e-3}, {8, 8, 8}, rho_f, [U](const Vec3 &) { return U; },
+                       [](const Vec3 &) { return 0.0; });
+  CouplingSettings settings;
+  settings.mu = mu;
+  settings.demStepsPerInterval = 5;
+  Coupler coupler(dem, fluid, settings);
+
+  Vec3 toFluid = {0, 0, 0};
+  for (int interval = 0; interval < 4; ++interval) {
+    coupler.exchange();
+    coupler.advance();
+    coupler.feedback();
+    for (int k = 0; k < 3; ++k) toFluid[k] += coupler.lastFluidForce()[k] * 5 * dem.timestep();
+  }
+  EXPECT_EQ(coupler.removedOutside(), 1);
+  ASSERT_EQ(dem.nLocal(), 20);
+  Vec3 gained = {0, 0, 0};
+  double worst = 0.0;
+  for (int i = 0; i < dem.nLocal(); ++i) {
+    const Vec3 v = dem.velocity(i);
+    for (int k = 0; k < 3; ++k) {
+      gained[k] += dem.mass(i) * v[k];
+      worst = std::max(worst, std::fabs(v[k] - U[k]) / 0.01);
+    }
+  }
+  std::printf("  dt/tau = 10: max |u_p - U|/|U| after 20 steps %.2e\n", worst);
+  EXPECT_LT(worst, 1e-12);
+  for (int k = 0; k < 3; ++k) {
+    std::printf("  momentum %d: particles gained %.12e, fluid received %.12e\n", k, gained[k], toFluid[k]);
+    EXPECT_NEAR(toFluid[k], -gained[k], 1e-12 * std::fabs(gained[k]));
+  }
+  // the fluid's source of the last interval holds exactly that momentum rate
+  Vec3 fromCells = {0, 0, 0};
+  for (long c = 0; c < fluid.nCells(); ++c)
+    for (int k = 0; k < 3; ++k)
+      fromCells[k] += rho_f * fluid.cellVolume(c) * (-fluid.Ksp()[c] * U[k] + fluid.F()[c][k]);
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(fromCells[k], coupler.lastFluidForce()[k], 1e-12 * std::fabs(gained[k]) / (5 * dt) + 1e-30);
+}
+
+int main(int argc, char **argv)
+{
+  MPI_Init(&argc, &argv);
+  ::testing::InitGoogleTest(&argc, argv);
+  const int status = RUN_ALL_TESTS();
+  MPI_Finalize();
+  return status;
+}
