@@ -12,12 +12,14 @@ Coupler::Coupler(DemHost &dem, FluidField &fluid, const CouplingSettings &settin
 {
   if (!(settings.mu > 0.0)) throw std::invalid_argument("coupling: mu must be > 0");
   if (settings.demStepsPerInterval < 1) throw std::invalid_argument("coupling: demStepsPerInterval must be >= 1");
+  apNormals_ = auxiliaryPointNormals(settings.apPoints);
 }
 
 void Coupler::exchange()
 {
   std::vector<long> outside;
   std::map<long, long> cells;
+  withAuxiliaryPoints_ = 0;
   for (int i = 0; i < dem_.nLocal(); ++i) {
     const long tag = dem_.tag(i);
     const auto hint = cellOfTag_.find(tag);
@@ -27,7 +29,30 @@ void Coupler::exchange()
       continue;
     }
     cells[tag] = cell;
-    dem_.setFluidVelocity(i, fluid_.velocity(cell, dem_.position(i)));
+    const Vec3 x = dem_.position(i);
+    const double r = dem_.radius(i);
+    Vec3 u = fluid_.velocity(cell, x), Fp = {0, 0, 0};
+    if (2.0 * r > settings_.apThreshold * fluid_.cellSize(cell)) {
+      // auxiliary points; a particle with points off this rank's mesh keeps the centre sample
+      std::vector<double> p;
+      Vec3 sum = {0, 0, 0};
+      long hintAp = cell;
+      for (const Vec3 &n : apNormals_) {
+        const Vec3 y = {x[0] + r * n[0], x[1] + r * n[1], x[2] + r * n[2]};
+        hintAp = fluid_.locate(y, hintAp);
+        if (hintAp < 0) break;
+        const Vec3 uy = fluid_.velocity(hintAp, y);
+        for (int k = 0; k < 3; ++k) sum[k] += uy[k] / apNormals_.size();
+        p.push_back(fluid_.pressure(hintAp, y));
+      }
+      if (p.size() == apNormals_.size()) {
+        u = sum;
+        Fp = auxiliaryPointPressureForce(r, apNormals_, p);
+        ++withAuxiliaryPoints_;
+      }
+    }
+    dem_.setFluidVelocity(i, u);
+    dem_.setFluidForce(i, Fp);
   }
   cellOfTag_.swap(cells);
   removedOutside_ += dem_.remove(outside);

@@ -2,7 +2,9 @@
 
      exchange():  locate every particle (its last cell as the hint); particles outside the
                   fluid mesh are removed from LIGGGHTS and counted, never silently lost; each
-                  particle gets the fluid velocity of its position for the drag fix
+                  particle gets the fluid velocity of its position for the drag fix; particles
+                  larger than apThreshold cells sample M auxiliary points instead: their
+                  average velocity for the drag and -A_hp sum p_i n_i as a pressure force
      advance():   N DEM steps (the drag fix integrates the stiff drag exactly each step)
      feedback():  momentum source for the fluid from the drag impulse the particles actually
                   received over the interval (so the phases exchange exactly opposite momentum),
@@ -30,6 +32,8 @@ struct CouplingSettings
   bool momentumFeedback = true;
   bool deposit = false;
   DepositMode depositMode = DepositMode::paper;
+  double apThreshold = 1.0;        // d_p / d_cell above which a particle samples auxiliary points
+  int apPoints = 48;               // M (multiples of 24: exact for linear pressure)
 };
 
 class Coupler
@@ -42,6 +46,7 @@ public:
   void feedback();
 
   long removedOutside() const { return removedOutside_; }
+  long withAuxiliaryPoints() const { return withAuxiliaryPoints_; }   // in the last exchange
   //- Momentum given to the fluid in the last feedback, summed over this rank's cells [kg m/s^2]
   const Vec3 &lastFluidForce() const { return lastFluidForce_; }
 
@@ -51,6 +56,8 @@ private:
   CouplingSettings settings_;
   std::map<long, long> cellOfTag_;   // last cell of each particle: the search hint
   long removedOutside_ = 0;
+  long withAuxiliaryPoints_ = 0;
+  std::vector<Vec3> apNormals_;
   Vec3 lastFluidForce_ = {0, 0, 0};
 };
 

@@ -91,6 +91,13 @@ void DemHost::setFluidVelocity(int i, const Vec3 &u)
   for (int k = 0; k < 3; ++k) p->array_atom[i][k] = u[k];
 }
 
+void DemHost::setFluidForce(int i, const Vec3 &F)
+{
+  LAMMPS_NS::FixPropertyAtom *p = property("filtrationFluidForce", 3);
+  if (!p) lmp_->error->all(FLERR, "coupling: the deck needs 'fix ... filtration/drag ... flow coupled'");
+  for (int k = 0; k < 3; ++k) p->array_atom[i][k] = F[k];
+}
+
 Vec3 DemHost::takeDragImpulse(int i)
 {
   LAMMPS_NS::FixPropertyAtom *p = property("filtrationDragImpulse", 3);

@@ -43,6 +43,7 @@ public:
   double mass(int i) const;
   int state(int i) const;                          // particle_state.h; MOBILE without fix filtration/state
   void setFluidVelocity(int i, const Vec3 &u);     // needs fix filtration/drag ... flow coupled
+  void setFluidForce(int i, const Vec3 &F);        // other fluid force (auxiliary-point pressure)
   Vec3 takeDragImpulse(int i);                     // drag impulse since the last call, then reset
   double timestep() const;
   void run(long steps);

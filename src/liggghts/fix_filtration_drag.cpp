@@ -19,11 +19,12 @@ using namespace FixConst;
 namespace {
 constexpr const char *FLUID_VELOCITY = "filtrationFluidVelocity";
 constexpr const char *DRAG_IMPULSE = "filtrationDragImpulse";
+constexpr const char *FLUID_FORCE = "filtrationFluidForce";
 }
 
 FixFiltrationDrag::FixFiltrationDrag(LAMMPS *lmp, int narg, char **arg)
   : Fix(lmp, narg, arg), law(Filtration::DragLaw::stokes), mu(-1.0), rho_f(-1.0), coupled(false),
-    fluidVelocity(NULL), dragImpulse(NULL), drag(NULL), nmax(0), maxRe(0.0)
+    fluidVelocity(NULL), dragImpulse(NULL), fluidForce(NULL), drag(NULL), nmax(0), maxRe(0.0)
 {
   const char *usage = "fix filtration/drag law NAME mu MU rho_f RHO flow uniform UX UY UZ|coupled [buoyancy GX GY GZ]";
   u_uniform[0] = u_uniform[1] = u_uniform[2] = 0.0;
@@ -78,6 +79,7 @@ void FixFiltrationDrag::post_create()
   };
   fluidVelocity = vectorProperty(FLUID_VELOCITY);
   dragImpulse = vectorProperty(DRAG_IMPULSE);
+  fluidForce = vectorProperty(FLUID_FORCE);
 }
 
 int FixFiltrationDrag::setmask()
@@ -135,19 +137,21 @@ void FixFiltrationDrag::halfStep(bool subtract_previous)
     local_maxRe = std::max(local_maxRe, Re);
     const double beta = 3.0 * M_PI * mu * d * Filtration::dragCorrection(law, Re);
     const double volume = M_PI / 6.0 * d * d * d;
+    const double *Fp = coupled ? fluidForce->array_atom[i] : NULL;   // auxiliary-point pressure force
     for (int k = 0; k < 3; ++k) {
-      const double Fb = -rho_f * volume * g_buoyancy[k];           // buoyancy
-      double Fd = Fb;
+      // forces this fix adds besides drag: buoyancy and the coupling layer's fluid force
+      const double Fextra = -rho_f * volume * g_buoyancy[k] + (Fp ? Fp[k] : 0.0);
+      double Fdrag = 0.0;
       if (beta > 0.0) {
         const double tau = m / beta;
-        const double a_other = (Fo[k] + Fb) / m;
+        const double a_other = (Fo[k] + Fextra) / m;
         const double Ue = uf[k] + tau * a_other;
-        // force taking v to Ue + (v - Ue) exp(-h/tau) in the coming half kick, less the others
-        Fd = m * (-std::expm1(-h / tau) * (Ue - v[i][k]) / h - a_other) + Fb;
+        // drag taking v to Ue + (v - Ue) exp(-h/tau) in the coming half kick, with the others
+        Fdrag = m * (-std::expm1(-h / tau) * (Ue - v[i][k]) / h - a_other);
       }
-      f[i][k] = Fo[k] + Fd;
-      drag[i][k] = Fd;
-      if (dragImpulse) dragImpulse->array_atom[i][k] += (Fd - Fb) * h;   // drag only, not buoyancy
+      f[i][k] = Fo[k] + Fextra + Fdrag;
+      drag[i][k] = Fextra + Fdrag;
+      if (dragImpulse) dragImpulse->array_atom[i][k] += Fdrag * h;
     }
   }
   MPI_Allreduce(&local_maxRe, &maxRe, 1, MPI_DOUBLE, MPI_MAX, world);

@@ -14,7 +14,8 @@
    flow uniform: u_f given; flow coupled: u_f per particle in f_filtrationFluidVelocity, written
    by the coupling layer, which also reads the drag impulse accumulated per particle in
    f_filtrationDragImpulse (sum of F_drag h) and resets it, so the fluid gets exactly minus the
-   momentum the particles received. Define this fix before fix filtration/state (the state fix must see the
+   momentum the particles received; f_filtrationFluidForce (the auxiliary-point pressure force of
+   large particles) is added as a constant force and counted among the step's other forces. Define this fix before fix filtration/state (the state fix must see the
    drag to decide glide and blow-off); the fix checks it.
    Example: fix drag all filtration/drag law stokes mu 0.05 rho_f 850 flow uniform 1e-3 0 0 buoyancy 0 -9.81 0
 */
@@ -46,7 +47,8 @@ private:
   double u_uniform[3], g_buoyancy[3];
   class FixPropertyAtom *fluidVelocity;
   class FixPropertyAtom *dragImpulse;   // coupled: drag impulse accumulated for the coupling layer
-  double **drag;          // drag force added in the last half step, per local atom
+  class FixPropertyAtom *fluidForce;    // coupled: other fluid force (auxiliary-point pressure)
+  double **drag;          // force this fix added in the last half step, per local atom
   int nmax;
   double maxRe;           // largest particle Reynolds number of the last evaluation
 

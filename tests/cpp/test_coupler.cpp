@@ -77,6 +77,51 @@ TEST(Coupler, UniformFlowRelaxationConservationAndRemoval)
     EXPECT_NEAR(fromCells[k], coupler.lastFluidForce()[k], 1e-12 * std::fabs(gained[k]) / (5 * dt) + 1e-30);
 }
 
+// A particle of 4 cells in quiescent fluid with a linear pressure field: auxiliary points give the
+// pressure force -V grad p, and the particle settles at the Stokes velocity -V grad p / (3 pi mu d);
+// a particle smaller than a cell samples no points and stays at rest.
+TEST(Coupler, AuxiliaryPointsPressureForceOnLargeParticles)
+{
+  const double mu = 0.05, rho_f = 850.0, rho_p = 2500.0, big = 4e-4, small = 5e-5;
+  const Vec3 G = {1e4, -5e3, 2e3};                              // Pa/m
+  const double dt = 10 * rho_p * big * big / (18 * mu);
+  DemHost dem(MPI_COMM_WORLD, {"-log", "none", "-screen", "none"});
+  for (const std::string &line :
+       {std::string("atom_style granular"), std::string("atom_modify map array sort 0 0.0"),
+        std::string("boundary f f f"), std::string("newton off"), std::string("communicate single vel yes"),
+        std::string("units si"), std::string("region box block -1e-3 2e-3 -1e-3 2e-3 -1e-3 2e-3 units box"),
+        std::string("create_box 1 box"), std::string("pair_style none"),
+        std::string("create_atoms 1 single 5e-4 5e-4 5e-4 units box"),
+        std::string("create_atoms 1 single 2e-4 8e-4 2e-4 units box"),
+        "set atom 1 diameter " + std::to_string(big) + " density " + std::to_string(rho_p),
+        "set atom 2 diameter " + std::to_string(small) + " density " + std::to_string(rho_p),
+        "fix drag all filtration/drag law stokes mu " + std::to_string(mu) + " rho_f " + std::to_string(rho_f) +
+            " flow coupled",
+        std::string("fix integrate all nve/sphere"), "timestep " + std::to_string(dt)})
+    dem.command(line);
+  CartesianField fluid({0, 0, 0}, {1e-3, 1e-3, 1e-3}, {10, 10, 10}, rho_f, [](const Vec3 &) { return Vec3{0, 0, 0}; },
+                       [G](const Vec3 &x) { return 2e5 + G[0] * x[0] + G[1] * x[1] + G[2] * x[2]; });
+  CouplingSettings settings;
+  settings.mu = mu;
+  settings.demStepsPerInterval = 5;
+  Coupler coupler(dem, fluid, settings);
+  for (int interval = 0; interval < 4; ++interval) {
+    coupler.exchange();
+    EXPECT_EQ(coupler.withAuxiliaryPoints(), 1);
+    coupler.advance();
+    coupler.feedback();
+  }
+  const double V = M_PI / 6 * big * big * big, beta = 3 * M_PI * mu * big;
+  for (int i = 0; i < dem.nLocal(); ++i) {
+    const Vec3 v = dem.velocity(i);
+    for (int k = 0; k < 3; ++k) {
+      const double expected = dem.tag(i) == 1 ? -V * G[k] / beta : 0.0;
+      std::printf("  particle %ld v[%d] %.12e expected %.12e\n", dem.tag(i), k, v[k], expected);
+      EXPECT_NEAR(v[k], expected, 1e-9 * V * 1e4 / beta);
+    }
+  }
+}
+
 int main(int argc, char **argv)
 {
   MPI_Init(&argc, &argv);
