@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 #include "atom.h"
+#include "domain.h"
 #include "error.h"
 #include "fix_property_atom.h"
 #include "modify.h"
@@ -72,7 +73,13 @@ LAMMPS_NS::FixPropertyAtom *DemHost::property(const char *name, int ncomponents)
 
 int DemHost::nLocal() const { return lmp_->atom->nlocal; }
 long DemHost::tag(int i) const { return lmp_->atom->tag[i]; }
-Vec3 DemHost::position(int i) const { const double *x = lmp_->atom->x[i]; return {x[0], x[1], x[2]}; }
+// Positions are mapped into the periodic box: LIGGGHTS wraps them only when it re-neighbours.
+Vec3 DemHost::position(int i) const
+{
+  double x[3] = {lmp_->atom->x[i][0], lmp_->atom->x[i][1], lmp_->atom->x[i][2]};
+  lmp_->domain->remap(x);
+  return {x[0], x[1], x[2]};
+}
 Vec3 DemHost::velocity(int i) const { const double *v = lmp_->atom->v[i]; return {v[0], v[1], v[2]}; }
 double DemHost::radius(int i) const { return lmp_->atom->radius[i]; }
 double DemHost::mass(int i) const { return lmp_->atom->rmass[i]; }

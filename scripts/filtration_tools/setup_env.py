@@ -90,6 +90,7 @@ def foam_env():
         FOAM_SRC=str(wm / "src"), FOAM_USER_APPBIN=str(FOAM_USER / "bin"),
         FOAM_USER_LIBBIN=str(FOAM_USER / "lib"), FOAM_APPBIN="/usr/bin", FOAM_LIBBIN="/usr/lib",
         FOAM_MPI="openmpi-system", MPI_ARCH_PATH=MPI_ARCH_PATH,
+        FILTRATION_ROOT=str(REPO), FILTRATION_BUILD=str(CMAKE_BUILD),   # coupling headers, libraries
         PATH=f"{wm / 'wmake'}:{os.environ.get('PATH', '')}",
     )
     return env
@@ -167,7 +168,8 @@ def foam_apps():
 
 def ensure_foam_build():
     for app, exe in foam_apps():
-        if exe.exists() and exe.stat().st_mtime >= newest_mtime([app]):
+        # the coupling layer's headers are compiled into the solver too
+        if exe.exists() and exe.stat().st_mtime >= newest_mtime([app, REPO / "coupling"]):
             continue
         run(["wmake", "-s", app], env=foam_env())
 

@@ -17,7 +17,7 @@ def solver_parameters(e, length, non_orthogonal_correctors=0):
     """Time step and run length in OpenFOAM terms; the scene's viscous time is length^2/nu."""
     nu = e["mu"] / e["rho_f"]
     dt = e["dt_viscous"] * length**2 / nu
-    return {"nu": nu, "rho": e["rho_f"], "deltaT": dt, "endTime": dt * e["max_steps"],
+    return {"nu": nu, "rho": e["rho_f"], "deltaT": dt, "endTime": dt * e["max_steps"], "startFrom": "startTime",
             "writeInterval": e["max_steps"], "steadyTolerance": e["steady_tolerance"],
             "nNonOrthogonalCorrectors": non_orthogonal_correctors}
 

@@ -63,11 +63,11 @@ def run_app(case, app, launch=None, args=(), log=None):
     return log_path
 
 
-def run_solver(case, launch):
+def run_solver(case, launch, log=None):
     """decomposePar (np > 1), filtrationFoam, reconstructPar (np > 1)."""
     if launch.np > 1:
-        run_app(case, "decomposePar", args=["-force"])
-    run_app(case, "filtrationFoam", launch)
+        run_app(case, "decomposePar", args=["-force", "-latestTime"])
+    run_app(case, "filtrationFoam", launch, log=log)
     if launch.np > 1:
         run_app(case, "reconstructPar", args=["-latestTime"])
 

@@ -1,24 +1,146 @@
 #include "couplingHook.H"
 #include "IOdictionary.H"
 #include "Time.H"
+#include "darcyResistance.H"
+#include "foamFluidField.H"
+#include "coupler.h"
+#include "coupling_plan.h"
+#include "dem_host.h"
+#include <mpi.h>
 
 const Foam::Enum<Foam::couplingHook::hookType> Foam::couplingHook::hookNames
 ({
     { hookType::none, "none" },
+    { hookType::liggghts, "liggghts" },
 });
 
-Foam::couplingHook::couplingHook(const fvMesh& mesh)
+Foam::couplingHook::couplingHook
+(
+    const volVectorField& U, const volScalarField& p, const dimensionedScalar& rho,
+    const dimensionedScalar& nu, volScalarField& particleKsp, volVectorField& particleForce,
+    darcyResistance& darcy
+)
 :
-    type_
+    type_(hookType::none),
+    initialisedMpi_(false),
+    feedsMomentum_(false)
+{
+    const fvMesh& mesh = U.mesh();
+    const IOdictionary props
     (
-        hookNames.get
-        (
-            "coupling",
-            IOdictionary
-            (
-                IOobject("couplingProperties", mesh.time().constant(), mesh,
-                         IOobject::MUST_READ, IOobject::NO_WRITE)
-            )
-        )
-    )
-{}
+        IOobject("couplingProperties", mesh.time().constant(), mesh, IOobject::MUST_READ, IOobject::NO_WRITE)
+    );
+    type_ = hookNames.get("coupling", props);
+    if (type_ == hookType::none) return;
+
+    const dictionary& dict = props.subDict("liggghts");
+    const fileName deck(dict.get<fileName>("deck").expand());
+    Filtration::CouplingSettings settings;
+    settings.demStepsPerInterval = dict.get<label>("demStepsPerFluidStep");
+    settings.mu = (nu*rho).value();
+    try
+    {
+        settings.law = Filtration::dragLawFromName(dict.get<word>("dragLaw"));
+    }
+    catch (const std::invalid_argument& e)
+    {
+        FatalIOErrorInFunction(dict) << "dragLaw: " << e.what() << exit(FatalIOError);
+    }
+    const word deposit(dict.getOrDefault<word>("deposit", "none"));
+    if (deposit != "none")
+    {
+        settings.deposit = true;
+        settings.depositMode = deposit == "paper" ? Filtration::DepositMode::paper
+            : deposit == "continuous" ? Filtration::DepositMode::continuous
+            : (FatalIOErrorInFunction(dict) << "deposit '" << deposit
+               << "' unknown; valid: none, paper, continuous" << exit(FatalIOError), Filtration::DepositMode::paper);
+        if (!darcy.active())
+        {
+            FatalIOErrorInFunction(dict) << "deposit " << deposit << " needs a darcy model in filtrationProperties"
+                << exit(FatalIOError);
+        }
+    }
+    const word feedback(dict.getOrDefault<word>("momentumFeedback", "auto"));
+    if (feedback != "auto" && feedback != "on" && feedback != "off")
+    {
+        FatalIOErrorInFunction(dict) << "momentumFeedback '" << feedback << "' unknown; valid: auto, on, off"
+            << exit(FatalIOError);
+    }
+
+    int ready = 0;
+    MPI_Initialized(&ready);
+    if (!ready)
+    {
+        MPI_Init(nullptr, nullptr);        // serial OpenFOAM does not initialise MPI (DESIGN 3.6)
+        initialisedMpi_ = true;
+    }
+    dem_.reset(new Filtration::DemHost
+    (
+        // a screen file, not "none": some LIGGGHTS fixes print to the screen unchecked
+        MPI_COMM_WORLD, {"-log", (mesh.time().path()/"log.liggghts"), "-screen", (mesh.time().path()/"screen.liggghts")}
+    ));
+    dem_->file(deck);
+
+    const scalar dtFluid = mesh.time().deltaTValue(), interval = settings.demStepsPerInterval*dem_->timestep();
+    if (mag(dtFluid - interval) > 1e-9*interval)
+    {
+        FatalIOErrorInFunction(dict) << "deltaT (" << dtFluid << " s) must equal demStepsPerFluidStep x the "
+            << "deck's timestep (" << settings.demStepsPerInterval << " x " << dem_->timestep() << " s)"
+            << exit(FatalIOError);
+    }
+
+    // what the scene needs (coupling/core/coupling_plan.h)
+    Filtration::SceneFigures scene{};
+    for (int i = 0; i < dem_->nLocal(); ++i)
+    {
+        scene.maxParticleDiameter = max(scene.maxParticleDiameter, 2*dem_->radius(i));
+        scene.particleVolume += constant::mathematical::pi/6*pow3(2*dem_->radius(i));
+        const scalar tau = dem_->mass(i)/(3*constant::mathematical::pi*settings.mu*2*dem_->radius(i));
+        scene.minRelaxationTime = i ? min(scene.minRelaxationTime, tau) : tau;
+    }
+    reduce(scene.maxParticleDiameter, maxOp<scalar>());
+    reduce(scene.particleVolume, sumOp<scalar>());
+    scene.minCellSize = gMin(Foam::cbrt(mesh.V().field()));
+    scene.domainVolume = gSum(mesh.V().field());
+    scene.maxFluidSpeed = max(gMax(mag(U.primitiveField())), SMALL);
+    scene.couplingInterval = interval;
+    scene.darcyModel = darcy.active();
+    Filtration::PlanSettings plan;
+    plan.feedback = feedback == "auto" ? -1 : feedback == "on" ? 1 : 0;
+    Filtration::CouplingPlan chosen;
+    try
+    {
+        chosen = Filtration::planCoupling(scene, plan);
+    }
+    catch (const std::invalid_argument& e)
+    {
+        FatalIOErrorInFunction(dict) << e.what() << exit(FatalIOError);
+    }
+    Info<< chosen.log.c_str() << endl;
+    settings.momentumFeedback = feedsMomentum_ = chosen.momentumFeedback;
+    settings.apThreshold = chosen.auxiliaryPoints ? plan.apThreshold : GREAT;
+
+    fluid_.reset(new foamFluidField
+    (
+        U, p, rho.value(), particleKsp, particleForce, darcy.active() ? &darcy.field() : nullptr
+    ));
+    coupler_.reset(new Filtration::Coupler(*dem_, *fluid_, settings));
+}
+
+Foam::couplingHook::~couplingHook()
+{
+    coupler_.reset();
+    dem_.reset();
+    if (initialisedMpi_) MPI_Finalize();
+}
+
+void Foam::couplingHook::beforeFluidStep()
+{
+    if (!coupler_) return;
+    fluid_->update();
+    coupler_->exchange();
+    coupler_->advance();
+    coupler_->feedback();
+    Info<< "coupling: " << returnReduce(label(dem_->nLocal()), sumOp<label>()) << " particles, "
+        << coupler_->removedOutside() << " removed outside the mesh so far" << endl;
+}

@@ -3,16 +3,23 @@ Class
     Foam::couplingHook
 
 Description
-    Where the particle coupling layer is called, once per coupling interval, before the fluid
-    step. Selected in constant/couplingProperties:
+    Where the particle coupling layer is called, once per fluid time step (one coupling
+    interval), before the fluid step. Selected in constant/couplingProperties:
 
     \verbatim
-    coupling     none;     // none: pure CFD solver
+    coupling     liggghts;     // none: pure CFD solver
+    liggghts
+    {
+        deck                  "in.scene";   // LIGGGHTS deck (fix filtration/drag ... flow coupled)
+        demStepsPerFluidStep  10;           // deltaT must equal this times the deck's timestep
+        dragLaw               stokes;       // coupling/core/drag_laws.h
+        momentumFeedback      auto;         // auto | on | off
+        deposit               paper;        // paper | continuous | none
+    }
     \endverbatim
 
-    The coupling layer (coupling/) fills the particle momentum source fields particleKsp
-    (implicit, [1/s]) and particleForce (explicit, [m/s2]) and the deposit field of the Darcy
-    model; with `none` they stay zero.
+    The coupling fills particleKsp (implicit, [1/s]) and particleForce (explicit, [m/s2]) and the
+    Darcy model's deposit field; with `none` they stay zero.
 \*---------------------------------------------------------------------------*/
 
 #ifndef couplingHook_H
@@ -20,27 +27,48 @@ Description
 
 #include "volFields.H"
 #include "Enum.H"
+#include "autoPtr.H"
+#include <memory>
+
+namespace Filtration { class DemHost; class Coupler; }
 
 namespace Foam
 {
 
+class darcyResistance;
+class foamFluidField;
+
 class couplingHook
 {
 public:
-    enum class hookType { none };
+    enum class hookType { none, liggghts };
     static const Enum<hookType> hookNames;
 
 private:
     hookType type_;
+    bool initialisedMpi_;
+    bool feedsMomentum_;
+    std::unique_ptr<foamFluidField> fluid_;
+    std::unique_ptr<Filtration::DemHost> dem_;
+    std::unique_ptr<Filtration::Coupler> coupler_;
 
 public:
-    explicit couplingHook(const fvMesh& mesh);
+    couplingHook
+    (
+        const volVectorField& U, const volScalarField& p, const dimensionedScalar& rho,
+        const dimensionedScalar& nu, volScalarField& particleKsp, volVectorField& particleForce,
+        darcyResistance& darcy
+    );
+    ~couplingHook();
 
     const word& typeName() const { return hookNames[type_]; }
     bool active() const { return type_ != hookType::none; }
 
-    //- Exchange with the particles before the fluid step at the current time
-    void beforeFluidStep() {}
+    //- Particles act on the fluid (momentum feedback on)
+    bool feedsMomentum() const { return feedsMomentum_; }
+
+    //- Exchange with the particles and advance them over one coupling interval
+    void beforeFluidStep();
 };
 
 }

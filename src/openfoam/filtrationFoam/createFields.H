@@ -38,8 +38,6 @@ darcyResistance darcy(mesh, filtrationProperties.subDict("darcy"));
 const dimensionedScalar nu("nu", dimViscosity, laminarTransport.get<scalar>("nu"));
 flowDriver driver(mesh, filtrationProperties.subDict("flowDriver"), rho, nu);
 pressureDrop dp(mesh, filtrationProperties.subDict("pressureDrop"));
-couplingHook coupling(mesh);
-
 // Particle momentum source, filled by the coupling layer: -Ksp U (implicit) + F (explicit)
 volScalarField particleKsp
 (
@@ -53,6 +51,8 @@ volVectorField particleForce
     mesh,
     dimensionedVector(dimVelocity/dimTime, Zero)
 );
+
+couplingHook coupling(U, p, rho, nu, particleKsp, particleForce, darcy);
 
 Info<< "filtrationFoam: darcy " << darcy.modelName() << ", flowDriver " << driver.typeName()
     << ", coupling " << coupling.typeName() << nl << endl;

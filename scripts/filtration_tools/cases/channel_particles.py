@@ -1,0 +1,95 @@
+"""channelParticles: particles dragged by the solved Poiseuille flow of the channel scene.
+
+Two phases: filtrationFoam solves the clean channel to steady state (coupling none), then runs
+on with `coupling liggghts`: every fluid step is one coupling interval of `dem_steps` DEM steps
+of liggghts_input/in.channelParticles. The scene is dilute, so the coupling plan leaves
+momentum feedback and auxiliary points off (logged). Particles released at rest relax to the
+local fluid velocity; the check is against the analytic profile u(y) = 6 U y (H - y)/H^2.
+"""
+import math
+import re
+from pathlib import Path
+
+from ..params import Param, positive
+from . import channel
+from .base import Case, RunFailed
+from .foam import read_pressure_drop, run_solver
+
+PARAMETERS = channel.PARAMETERS + [
+    positive("particle_diameter", 1.0e-5, "m", "particle diameter"),
+    positive("rho_p", 2500.0, "kg/m^3", "particle density"),
+    Param("n_particles", 200, "1", "particles released at rest", lo=1),
+    positive("dem_dt", 1.0e-4, "s", "DEM time step (any dt/tau: exact drag)"),
+    Param("dem_steps", 5, "1", "DEM steps per coupling interval (one fluid step)", lo=1),
+    Param("intervals", 20, "1", "coupling intervals after the flow is steady", lo=1),
+    Param("seed", 1, "1", "release positions", lo=0),
+]
+
+
+def derive(v):
+    e = channel.derive(v)
+    tau = v["rho_p"] * v["particle_diameter"] ** 2 / (18 * v["mu"])
+    e.update(relaxation_time=tau, coupling_interval=v["dem_dt"] * v["dem_steps"])
+    return e
+
+
+COUPLING = """FoamFile {{ version 2.0; format ascii; class dictionary; object couplingProperties; }}
+coupling liggghts;
+liggghts
+{{
+    deck                 "{deck}";
+    demStepsPerFluidStep {steps};
+    dragLaw              stokes;
+    momentumFeedback     auto;
+    deposit              none;
+}}
+"""
+
+
+def execute(e, out_dir, launch):
+    from ..cases.channel_fibre import next_prime
+    from ..paths import DECKS
+    channel_out = channel.execute(e, out_dir, launch)              # phase 1: steady clean flow
+    case = Path(out_dir) / "case"
+    r_p = 0.5 * e["particle_diameter"]
+    deck = case / "in.channelParticles"
+    total_steps = e["dem_steps"] * e["intervals"]
+    deck.write_text("".join(f"variable {k} equal {v!r}\n" for k, v in {
+        "L": e["length"], "H": e["height"], "depth": e["length"] / 4, "r_p": r_p, "rho_p": e["rho_p"],
+        "mu": e["mu"], "rho_f": e["rho_f"], "n": e["n_particles"], "dt": e["dem_dt"],
+        "seed": next_prime(10007 + 2 * e["seed"])}.items())
+        + (DECKS / "in.channelParticles").read_text()
+        + f"dump parts all custom {total_steps} {case / 'particles.dump'} id y vx vy vz\n")
+    (case / "constant" / "couplingProperties").write_text(COUPLING.format(deck=deck, steps=e["dem_steps"]))
+    params = (case / "parameters").read_text()
+    t0 = read_pressure_drop(case)[-1][0]
+    dt = e["coupling_interval"]
+    for key, value in {"startFrom": "latestTime", "deltaT": repr(dt), "endTime": repr(t0 + dt * e["intervals"]),
+                       "steadyTolerance": "0", "writeInterval": str(e["intervals"])}.items():
+        params = re.sub(rf"^{key}\s+[^;]*;", f"{key:24s} {value};", params, flags=re.M)
+    (case / "parameters").write_text(params)
+    run_solver(case, launch, log="filtrationFoam.coupled")          # phase 2: coupled
+    log = (case / "log.filtrationFoam.coupled").read_text()
+    plan = [l.strip() for l in log.splitlines() if l.strip().startswith(("coupling plan", "auxiliary", "momentum", "deposit field"))]
+    return {**channel_out, **particle_outputs(case / "particles.dump", e), "coupling_plan": plan}
+
+
+def particle_outputs(dump, e):
+    """Compare the last snapshot's particle velocities with the analytic profile."""
+    text = dump.read_text().split("ITEM: TIMESTEP")[-1]
+    rows = [l.split() for l in text.split("ITEM: ATOMS id y vx vy vz")[-1].strip().splitlines()]
+    if not rows:
+        raise RunFailed(f"no particles in {dump}")
+    H, U = e["height"], e["U"]
+    errors = []
+    for _, y, vx, vy, vz in rows:
+        y = float(y)
+        u = 6 * U * y * (H - y) / H**2
+        errors.append(math.hypot(float(vx) - u, float(vy), float(vz)) / (1.5 * U))
+    return {"particles_in_domain": len(rows), "injected": e["n_particles"],
+            "max_particle_velocity_error": max(errors),
+            "mean_particle_velocity_error": sum(errors) / len(errors)}
+
+
+CASE = Case("channelParticles", "particles dragged by the solved channel flow (coupled LIGGGHTS + filtrationFoam)",
+            PARAMETERS, derive, execute)
