@@ -114,6 +114,29 @@ Vec3 DemHost::takeDragImpulse(int i)
   return J;
 }
 
+Vec3 DemHost::fluidVelocity(int i) const
+{
+  LAMMPS_NS::FixPropertyAtom *p = property("filtrationFluidVelocity", 3);
+  if (!p) lmp_->error->all(FLERR, "coupling: the deck needs 'fix ... filtration/drag ... flow coupled'");
+  return {p->array_atom[i][0], p->array_atom[i][1], p->array_atom[i][2]};
+}
+
+void DemHost::setSampleOwner(int i, int rank, long cell)
+{
+  LAMMPS_NS::FixPropertyAtom *p = property("filtrationCouplingCell", 2);
+  if (!p) lmp_->error->all(FLERR, "coupling: the deck needs 'fix ... filtration/drag ... flow coupled'");
+  p->array_atom[i][0] = rank;
+  p->array_atom[i][1] = static_cast<double>(cell);   // exact below 2^53 cells
+}
+
+void DemHost::sampleOwner(int i, int &rank, long &cell) const
+{
+  LAMMPS_NS::FixPropertyAtom *p = property("filtrationCouplingCell", 2);
+  if (!p) lmp_->error->all(FLERR, "coupling: the deck needs 'fix ... filtration/drag ... flow coupled'");
+  rank = static_cast<int>(p->array_atom[i][0]);
+  cell = static_cast<long>(p->array_atom[i][1]);
+}
+
 void DemHost::run(long steps)
 {
   command("run " + std::to_string(steps) + " pre yes post no");

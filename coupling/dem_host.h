@@ -45,6 +45,10 @@ public:
   void setFluidVelocity(int i, const Vec3 &u);     // needs fix filtration/drag ... flow coupled
   void setFluidForce(int i, const Vec3 &F);        // other fluid force (auxiliary-point pressure)
   Vec3 takeDragImpulse(int i);                     // drag impulse since the last call, then reset
+  Vec3 fluidVelocity(int i) const;                 // as set by setFluidVelocity
+  //- The rank and cell that sampled particle i (travels with it between ranks); rank -1: none
+  void setSampleOwner(int i, int rank, long cell);
+  void sampleOwner(int i, int &rank, long &cell) const;
   double timestep() const;
   void run(long steps);
   //- Remove particles by tag (all ranks call it); returns how many were removed in all.

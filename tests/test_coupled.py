@@ -30,3 +30,14 @@ def test_coupling_interval_mismatch_is_named(tmp_path):
     with pytest.raises(RunFailed) as err:
         foam.run_app(case, "filtrationFoam", Launch(), log="filtrationFoam.mismatch")
     assert "deltaT" in str(err.value) and "demStepsPerFluidStep" in str(err.value)
+
+
+@pytest.mark.e2e
+@pytest.mark.mpi
+@pytest.mark.validate
+def test_particles_follow_solved_channel_flow_on_two_ranks(tmp_path, check):
+    """2 ranks: OpenFOAM splits the channel across y, LIGGGHTS its own way; particles are sampled
+    by the rank owning their cell (owner-based exchange), none is lost, same accuracy."""
+    res = run_case("channelParticles", tmp_path / "run", np=2)
+    check("max |u_p - u(y)| / u_max, 2 ranks", 0.0, res["max_particle_velocity_error"], 0.01)
+    check("particles accounted for, 2 ranks", res["injected"], res["particles_in_domain"], 0)

@@ -51,6 +51,7 @@ public:
     return {lo_[0] + (i + 0.5) * h_[0], lo_[1] + (j + 0.5) * h_[1], lo_[2] + (k + 0.5) * h_[2]};
   }
   long nCells() const override { return static_cast<long>(Ksp_.size()); }
+  void localBounds(Vec3 &lo, Vec3 &hi) const override { lo = lo_; hi = hi_; }
   double density() const override { return rho_; }
   void addMomentumSource(long c, double Ksp, const Vec3 &F) override
   {

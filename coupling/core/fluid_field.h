@@ -26,6 +26,8 @@ public:
   virtual double cellSize(long cell) const = 0;                        // cube root of the volume
   virtual Vec3 cellCentre(long cell) const = 0;
   virtual long nCells() const = 0;
+  //- Bounding box of this rank's part of the mesh (to send a point only to ranks that may hold it)
+  virtual void localBounds(Vec3 &lo, Vec3 &hi) const = 0;
   virtual double density() const = 0;
 
   //- Cells overlapping the axis-aligned box [lo, hi] on this rank.

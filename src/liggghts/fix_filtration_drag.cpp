@@ -71,15 +71,17 @@ FixFiltrationDrag::~FixFiltrationDrag()
 void FixFiltrationDrag::post_create()
 {
   if (!coupled) return;
-  auto vectorProperty = [&](const char *name) {
-    FixPropertyAtom *p = static_cast<FixPropertyAtom *>(modify->find_fix_property(name, "property/atom", "vector", 3, 0, style, false));
+  // per-particle coupling data; property/atom values migrate with their particles between ranks
+  auto vectorProperty = [&](const char *name, int n) {
+    FixPropertyAtom *p = static_cast<FixPropertyAtom *>(modify->find_fix_property(name, "property/atom", "vector", n, 0, style, false));
     if (p) return p;
     const char *fixarg[] = {name, "all", "property/atom", name, "vector", "yes", "no", "no", "0", "0", "0"};
-    return modify->add_fix_property_atom(11, const_cast<char **>(fixarg), style);
+    return modify->add_fix_property_atom(8 + n, const_cast<char **>(fixarg), style);
   };
-  fluidVelocity = vectorProperty(FLUID_VELOCITY);
-  dragImpulse = vectorProperty(DRAG_IMPULSE);
-  fluidForce = vectorProperty(FLUID_FORCE);
+  fluidVelocity = vectorProperty(FLUID_VELOCITY, 3);
+  dragImpulse = vectorProperty(DRAG_IMPULSE, 3);
+  fluidForce = vectorProperty(FLUID_FORCE, 3);
+  vectorProperty("filtrationCouplingCell", 2);     // [owner rank, cell] of the last sample
 }
 
 int FixFiltrationDrag::setmask()

@@ -34,14 +34,6 @@ Foam::couplingHook::couplingHook
     if (type_ == hookType::none) return;
 
     const dictionary& dict = props.subDict("liggghts");
-    if (Pstream::parRun())
-    {
-        // each rank couples only the particles it owns with its own cells; particles whose cell
-        // lies on another rank would need the owner-based exchange, which is not built yet
-        FatalIOErrorInFunction(props) << "coupling liggghts runs on one rank so far: the owner-based "
-            << "exchange of particles between ranks is not implemented; run without -parallel"
-            << exit(FatalIOError);
-    }
     const fileName deck(dict.get<fileName>("deck").expand());
     Filtration::CouplingSettings settings;
     settings.demStepsPerInterval = dict.get<label>("demStepsPerFluidStep");

@@ -37,6 +37,13 @@ double Foam::foamFluidField::pressure(long cell, const Filtration::Vec3& x) cons
     return rho_*pint_->interpolate(toPoint(x), label(cell));     // kinematic -> Pa
 }
 
+void Foam::foamFluidField::localBounds(Filtration::Vec3& lo, Filtration::Vec3& hi) const
+{
+    const boundBox bb(mesh_.points(), false);      // this processor's part only
+    lo = {bb.min().x(), bb.min().y(), bb.min().z()};
+    hi = {bb.max().x(), bb.max().y(), bb.max().z()};
+}
+
 Filtration::Vec3 Foam::foamFluidField::cellCentre(long cell) const
 {
     const point& c = mesh_.C()[cell];

@@ -50,6 +50,7 @@ public:
     double cellSize(long cell) const override { return Foam::cbrt(mesh_.V()[cell]); }
     Filtration::Vec3 cellCentre(long cell) const override;
     long nCells() const override { return mesh_.nCells(); }
+    void localBounds(Filtration::Vec3& lo, Filtration::Vec3& hi) const override;
     double density() const override { return rho_; }
     std::vector<long> cellsInBox(const Filtration::Vec3& lo, const Filtration::Vec3& hi) const override;
     double sphereOverlapFraction(long cell, const Filtration::Vec3& c, double r) const override;

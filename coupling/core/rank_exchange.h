@@ -1,0 +1,44 @@
+/* Owner-based point-to-point exchange: each rank sends each item only to the ranks that need it
+   (MPI_Alltoallv of trivially copyable records), never an array of the global count everywhere.
+*/
+#ifndef FILTRATION_RANK_EXCHANGE_H
+#define FILTRATION_RANK_EXCHANGE_H
+
+#include <mpi.h>
+#include <cstring>
+#include <type_traits>
+#include <vector>
+
+namespace Filtration {
+
+//- Send out[r] to rank r; returns the records received and, in `from`, each one's source rank.
+template<typename T>
+std::vector<T> exchangeWithRanks(MPI_Comm comm, const std::vector<std::vector<T>> &out, std::vector<int> *from = nullptr)
+{
+  static_assert(std::is_trivially_copyable<T>::value, "records are sent as bytes");
+  int nprocs = 1;
+  MPI_Comm_size(comm, &nprocs);
+  std::vector<int> sendCount(nprocs), recvCount(nprocs), sendOffset(nprocs, 0), recvOffset(nprocs, 0);
+  for (int r = 0; r < nprocs; ++r) sendCount[r] = static_cast<int>(out[r].size() * sizeof(T));
+  MPI_Alltoall(sendCount.data(), 1, MPI_INT, recvCount.data(), 1, MPI_INT, comm);
+  for (int r = 1; r < nprocs; ++r) {
+    sendOffset[r] = sendOffset[r - 1] + sendCount[r - 1];
+    recvOffset[r] = recvOffset[r - 1] + recvCount[r - 1];
+  }
+  std::vector<char> sendBuf(sendOffset[nprocs - 1] + sendCount[nprocs - 1]);
+  for (int r = 0; r < nprocs; ++r)
+    if (!out[r].empty()) std::memcpy(sendBuf.data() + sendOffset[r], out[r].data(), sendCount[r]);
+  std::vector<T> in((recvOffset[nprocs - 1] + recvCount[nprocs - 1]) / sizeof(T));
+  MPI_Alltoallv(sendBuf.data(), sendCount.data(), sendOffset.data(), MPI_BYTE, in.data(), recvCount.data(),
+                recvOffset.data(), MPI_BYTE, comm);
+  if (from) {
+    from->clear();
+    for (int r = 0; r < nprocs; ++r)
+      for (size_t k = 0; k < recvCount[r] / sizeof(T); ++k) from->push_back(r);
+  }
+  return in;
+}
+
+}  // namespace Filtration
+
+#endif

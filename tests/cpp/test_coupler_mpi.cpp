@@ -1,0 +1,102 @@
+// Coupler on 2 ranks, with LIGGGHTS and the fluid splitting the domain differently (fluid: x
+// halves; LIGGGHTS: y halves): particles are sampled by the rank owning their cell, none is lost,
+// velocities relax to the flow and the fluid receives minus the particles' momentum gain.
+#include <gtest/gtest.h>
+#include <mpi.h>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+#include "cartesian_field.h"
+#include "coupler.h"
+#include "dem_host.h"
+
+using namespace Filtration;
+
+TEST(CouplerMpi, OwnerBasedSamplingAcrossDifferentDecompositions)
+{
+  int rank = 0, nprocs = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+  ASSERT_EQ(nprocs, 2);
+  const double mu = 0.05, rho_f = 850.0, rho_p = 2500.0, d = 1e-5;
+  const double dt = 10 * rho_p * d * d / (18 * mu);
+  const Vec3 U = {0.01, -0.004, 0.002};
+  DemHost dem(MPI_COMM_WORLD, {"-log", "none", "-screen", "none"});
+  for (const std::string &line :
+       {std::string("atom_style granular"), std::string("atom_modify map array sort 0 0.0"),
+        std::string("boundary f f f"), std::string("newton off"), std::string("communicate single vel yes"),
+        std::string("units si"), std::string("processors 1 2 1"),
+        std::string("region box block 0 1e-3 0 1e-3 0 1e-3 units box"), std::string("create_box 1 box"),
+        std::string("pair_style none")})
+    dem.command(line);
+  std::mt19937 rng(11);                                   // same sequence on both ranks
+  std::uniform_real_distribution<double> pos(5e-5, 9.5e-4);
+  for (int i = 0; i < 40; ++i)
+    dem.command("create_atoms 1 single " + std::to_string(pos(rng)) + " " + std::to_string(pos(rng)) + " " +
+                std::to_string(pos(rng)) + " units box");
+  dem.command("set type 1 diameter " + std::to_string(d) + " density " + std::to_string(rho_p));
+  dem.command("fix drag all filtration/drag law stokes mu " + std::to_string(mu) + " rho_f " +
+              std::to_string(rho_f) + " flow coupled");
+  dem.command("fix integrate all nve/sphere");
+  dem.command("timestep " + std::to_string(dt));
+
+  const double x0 = rank * 5e-4;
+  CartesianField fluid({x0, 0, 0}, {x0 + 5e-4, 1e-3, 1e-3}, {4, 8, 8}, rho_f, [U](const Vec3 &) { return U; },
+                       [](const Vec3 &) { return 0.0; });
+  CouplingSettings settings;
+  settings.mu = mu;
+  settings.demStepsPerInterval = 5;
+  Coupler coupler(dem, fluid, settings);
+  Vec3 toFluid = {0, 0, 0};
+  long remote = 0;
+  for (int interval = 0; interval < 4; ++interval) {
+    coupler.exchange();
+    remote += coupler.sampledRemotely();
+    coupler.advance();
+    coupler.feedback();
+    for (int k = 0; k < 3; ++k) toFluid[k] += coupler.lastFluidForce()[k] * 5 * dem.timestep();
+  }
+  long nlocal = dem.nLocal(), total = 0, remoteAll = 0;
+  MPI_Allreduce(&nlocal, &total, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
+  MPI_Allreduce(&remote, &remoteAll, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
+  EXPECT_EQ(total, 40);
+  EXPECT_EQ(coupler.removedOutside(), 0);
+  EXPECT_GT(remoteAll, 0) << "the decompositions should differ";
+  Vec3 gained = {0, 0, 0};
+  double worst = 0.0;
+  for (int i = 0; i < dem.nLocal(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      gained[k] += dem.mass(i) * dem.velocity(i)[k];
+      worst = std::max(worst, std::fabs(dem.velocity(i)[k] - U[k]) / 0.01);
+    }
+  Vec3 gainedAll, toFluidAll, cellsAll, cells = {0, 0, 0};
+  for (long c = 0; c < fluid.nCells(); ++c)
+    for (int k = 0; k < 3; ++k) cells[k] += rho_f * fluid.cellVolume(c) * (-fluid.Ksp()[c] * U[k] + fluid.F()[c][k]);
+  Vec3 lastAll, last = coupler.lastFluidForce();
+  MPI_Allreduce(gained.data(), gainedAll.data(), 3, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  MPI_Allreduce(toFluid.data(), toFluidAll.data(), 3, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  MPI_Allreduce(cells.data(), cellsAll.data(), 3, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  MPI_Allreduce(last.data(), lastAll.data(), 3, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  if (rank == 0) std::printf("  sampled on the other rank: %ld particle-intervals of 160\n", remoteAll);
+  std::printf("  rank %d: %d particles, gained %.6e, to fluid %.6e\n", rank, dem.nLocal(), gained[0], toFluid[0]);
+  EXPECT_LT(worst, 1e-12);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(toFluidAll[k], -gainedAll[k], 1e-12 * std::fabs(gainedAll[k]));
+    EXPECT_NEAR(cellsAll[k], lastAll[k], 1e-12 * std::fabs(lastAll[k]));
+  }
+}
+
+int main(int argc, char **argv)
+{
+  MPI_Init(&argc, &argv);
+  ::testing::InitGoogleTest(&argc, argv);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank != 0) ::testing::GTEST_FLAG(output) = "";
+  const int status = RUN_ALL_TESTS();
+  int worst = status;
+  MPI_Allreduce(&status, &worst, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  MPI_Finalize();
+  return worst;
+}
