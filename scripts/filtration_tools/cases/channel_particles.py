@@ -71,7 +71,12 @@ def execute(e, out_dir, launch):
     run_solver(case, launch, log="filtrationFoam.coupled")          # phase 2: coupled
     log = (case / "log.filtrationFoam.coupled").read_text()
     plan = [l.strip() for l in log.splitlines() if l.strip().startswith(("coupling plan", "auxiliary", "momentum", "deposit field"))]
-    return {**channel_out, **particle_outputs(case / "particles.dump", e), "coupling_plan": plan}
+    timing = re.search(r"coupling time: exchange\+feedback (\S+) s, DEM (\S+) s, (\S+) ns per particle", log)
+    elapsed = re.findall(r"^ExecutionTime = (\S+) s", log, re.M)
+    times = {"coupling_time_s": float(timing.group(1)), "dem_time_s": float(timing.group(2)),
+             "coupling_ns_per_particle": float(timing.group(3)),
+             "coupled_run_time_s": float(elapsed[-1]) if elapsed else float("nan")} if timing else {}
+    return {**channel_out, **particle_outputs(case / "particles.dump", e), "coupling_plan": plan, **times}
 
 
 def particle_outputs(dump, e):

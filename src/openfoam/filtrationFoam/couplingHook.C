@@ -7,6 +7,7 @@
 #include "coupling_plan.h"
 #include "dem_host.h"
 #include <mpi.h>
+#include <chrono>
 
 const Foam::Enum<Foam::couplingHook::hookType> Foam::couplingHook::hookNames
 ({
@@ -129,6 +130,12 @@ Foam::couplingHook::couplingHook
 
 Foam::couplingHook::~couplingHook()
 {
+    if (coupler_)
+    {
+        Info<< "coupling time: exchange+feedback " << couplingSeconds_ << " s, DEM " << demSeconds_
+            << " s, " << 1e9*couplingSeconds_/max(particleCouplings_, 1.0) << " ns per particle per coupling"
+            << endl;
+    }
     coupler_.reset();
     dem_.reset();
     if (initialisedMpi_) MPI_Finalize();
@@ -137,10 +144,18 @@ Foam::couplingHook::~couplingHook()
 void Foam::couplingHook::beforeFluidStep()
 {
     if (!coupler_) return;
+    using clock = std::chrono::steady_clock;
+    const auto t0 = clock::now();
     fluid_->update();
     coupler_->exchange();
+    const auto t1 = clock::now();
     coupler_->advance();
+    const auto t2 = clock::now();
     coupler_->feedback();
+    const auto t3 = clock::now();
+    couplingSeconds_ += std::chrono::duration<double>((t1 - t0) + (t3 - t2)).count();
+    demSeconds_ += std::chrono::duration<double>(t2 - t1).count();
+    particleCouplings_ += returnReduce(scalar(dem_->nLocal()), sumOp<scalar>());
     Info<< "coupling: " << returnReduce(label(dem_->nLocal()), sumOp<label>()) << " particles, "
         << coupler_->removedOutside() << " removed outside the mesh so far" << endl;
 }

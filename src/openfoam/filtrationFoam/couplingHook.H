@@ -51,6 +51,7 @@ private:
     std::unique_ptr<foamFluidField> fluid_;
     std::unique_ptr<Filtration::DemHost> dem_;
     std::unique_ptr<Filtration::Coupler> coupler_;
+    double couplingSeconds_ = 0, demSeconds_ = 0, particleCouplings_ = 0;   // timing
 
 public:
     couplingHook
