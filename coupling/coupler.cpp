@@ -89,6 +89,7 @@ Coupler::Sample Coupler::sampleHere(long tag, const Vec3 &x, double r, long cell
 
 void Coupler::exchange()
 {
+  dem_.bindProperties();
   std::map<long, std::pair<int, Sample>> samples;
   std::map<long, long> hints;
   std::vector<std::vector<Request>> requests(nprocs_);
@@ -147,6 +148,7 @@ void Coupler::advance()
 
 void Coupler::feedback()
 {
+  dem_.bindProperties();
   const double interval = settings_.demStepsPerInterval * dem_.timestep();
   lastFluidForce_ = {0, 0, 0};
   std::vector<std::vector<SourceItem>> items(nprocs_);

@@ -85,56 +85,65 @@ double DemHost::radius(int i) const { return lmp_->atom->radius[i]; }
 double DemHost::mass(int i) const { return lmp_->atom->rmass[i]; }
 double DemHost::timestep() const { return lmp_->update->dt; }
 
+void DemHost::bindProperties()
+{
+  state_ = property(STATE_PROPERTY, 1);
+  fluidVelocity_ = property("filtrationFluidVelocity", 3);
+  fluidForce_ = property("filtrationFluidForce", 3);
+  dragImpulse_ = property("filtrationDragImpulse", 3);
+  sampleOwner_ = property("filtrationCouplingCell", 2);
+}
+
+LAMMPS_NS::FixPropertyAtom *DemHost::required(LAMMPS_NS::FixPropertyAtom *p) const
+{
+  if (!p) lmp_->error->all(FLERR, "coupling: the deck needs 'fix ... filtration/drag ... flow coupled' "
+                                  "(and bindProperties() before the particle pass)");
+  return p;
+}
+
 int DemHost::state(int i) const
 {
-  LAMMPS_NS::FixPropertyAtom *s = property(STATE_PROPERTY, 1);
-  return s ? static_cast<int>(s->vector_atom[i]) : MOBILE;
+  return state_ ? static_cast<int>(state_->vector_atom[i]) : MOBILE;
 }
 
 void DemHost::setFluidVelocity(int i, const Vec3 &u)
 {
-  LAMMPS_NS::FixPropertyAtom *p = property("filtrationFluidVelocity", 3);
-  if (!p) lmp_->error->all(FLERR, "coupling: the deck needs 'fix ... filtration/drag ... flow coupled'");
-  for (int k = 0; k < 3; ++k) p->array_atom[i][k] = u[k];
+  double *a = required(fluidVelocity_)->array_atom[i];
+  for (int k = 0; k < 3; ++k) a[k] = u[k];
 }
 
 void DemHost::setFluidForce(int i, const Vec3 &F)
 {
-  LAMMPS_NS::FixPropertyAtom *p = property("filtrationFluidForce", 3);
-  if (!p) lmp_->error->all(FLERR, "coupling: the deck needs 'fix ... filtration/drag ... flow coupled'");
-  for (int k = 0; k < 3; ++k) p->array_atom[i][k] = F[k];
+  double *a = required(fluidForce_)->array_atom[i];
+  for (int k = 0; k < 3; ++k) a[k] = F[k];
 }
 
 Vec3 DemHost::takeDragImpulse(int i)
 {
-  LAMMPS_NS::FixPropertyAtom *p = property("filtrationDragImpulse", 3);
-  if (!p) lmp_->error->all(FLERR, "coupling: the deck needs 'fix ... filtration/drag ... flow coupled'");
-  Vec3 J = {p->array_atom[i][0], p->array_atom[i][1], p->array_atom[i][2]};
-  p->array_atom[i][0] = p->array_atom[i][1] = p->array_atom[i][2] = 0.0;
+  double *a = required(dragImpulse_)->array_atom[i];
+  const Vec3 J = {a[0], a[1], a[2]};
+  a[0] = a[1] = a[2] = 0.0;
   return J;
 }
 
 Vec3 DemHost::fluidVelocity(int i) const
 {
-  LAMMPS_NS::FixPropertyAtom *p = property("filtrationFluidVelocity", 3);
-  if (!p) lmp_->error->all(FLERR, "coupling: the deck needs 'fix ... filtration/drag ... flow coupled'");
-  return {p->array_atom[i][0], p->array_atom[i][1], p->array_atom[i][2]};
+  const double *a = required(fluidVelocity_)->array_atom[i];
+  return {a[0], a[1], a[2]};
 }
 
 void DemHost::setSampleOwner(int i, int rank, long cell)
 {
-  LAMMPS_NS::FixPropertyAtom *p = property("filtrationCouplingCell", 2);
-  if (!p) lmp_->error->all(FLERR, "coupling: the deck needs 'fix ... filtration/drag ... flow coupled'");
-  p->array_atom[i][0] = rank;
-  p->array_atom[i][1] = static_cast<double>(cell);   // exact below 2^53 cells
+  double *a = required(sampleOwner_)->array_atom[i];
+  a[0] = rank;
+  a[1] = static_cast<double>(cell);   // exact below 2^53 cells
 }
 
 void DemHost::sampleOwner(int i, int &rank, long &cell) const
 {
-  LAMMPS_NS::FixPropertyAtom *p = property("filtrationCouplingCell", 2);
-  if (!p) lmp_->error->all(FLERR, "coupling: the deck needs 'fix ... filtration/drag ... flow coupled'");
-  rank = static_cast<int>(p->array_atom[i][0]);
-  cell = static_cast<long>(p->array_atom[i][1]);
+  const double *a = required(sampleOwner_)->array_atom[i];
+  rank = static_cast<int>(a[0]);
+  cell = static_cast<long>(a[1]);
 }
 
 void DemHost::run(long steps)

@@ -53,10 +53,16 @@ public:
   void run(long steps);
   //- Remove particles by tag (all ranks call it); returns how many were removed in all.
   long remove(const std::vector<long> &tags);
+  //- Look the per-particle coupling properties up once (fixes may be redefined between runs):
+  //  call before a pass over the particles; the accessors then cost no search.
+  void bindProperties();
 
 private:
   LAMMPS_NS::LAMMPS *lmp_;
   class LAMMPS_NS::FixPropertyAtom *property(const char *name, int ncomponents) const;
+  class LAMMPS_NS::FixPropertyAtom *required(class LAMMPS_NS::FixPropertyAtom *p) const;
+  class LAMMPS_NS::FixPropertyAtom *state_ = nullptr, *fluidVelocity_ = nullptr, *fluidForce_ = nullptr,
+                                   *dragImpulse_ = nullptr, *sampleOwner_ = nullptr;
 };
 
 }  // namespace Filtration
