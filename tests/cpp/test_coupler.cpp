@@ -10,6 +10,7 @@
 #include "cartesian_field.h"
 #include "coupler.h"
 #include "dem_host.h"
+#include "dem_test_support.h"
 
 using namespace Filtration;
 
@@ -19,12 +20,7 @@ TEST(Coupler, UniformFlowRelaxationConservationAndRemoval)
   const double tau = rho_p * d * d / (18 * mu), dt = 10 * tau;
   const Vec3 U = {0.01, -0.004, 0.002};
   DemHost dem(MPI_COMM_WORLD, {"-log", "none", "-screen", "none"});
-  for (const std::string &line :
-       {std::string("atom_style granular"), std::string("atom_modify map array sort 0 0.0"),
-        std::string("boundary f f f"), std::string("newton off"), std::string("communicate single vel yes"),
-        std::string("units si"), std::string("region box block -1e-3 2e-3 -1e-3 2e-3 -1e-3 2e-3 units box"),
-        std::string("create_box 1 box"), std::string("pair_style none")})
-    dem.command(line);
+  FiltrationTest::openDeck(dem, "-1e-3", "2e-3");
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> pos(1e-4, 9e-4);
   for (int i = 0; i < 20; ++i)
@@ -32,10 +28,7 @@ TEST(Coupler, UniformFlowRelaxationConservationAndRemoval)
                 std::to_string(pos(rng)) + " units box");
   dem.command("create_atoms 1 single 1.5e-3 5e-4 5e-4 units box");          // outside the fluid
   dem.command("set type 1 diameter " + std::to_string(d) + " density " + std::to_string(rho_p));
-  dem.command("fix drag all filtration/drag law stokes mu " + std::to_string(mu) + " rho_f " +
-              std::to_string(rho_f) + " flow coupled");
-  dem.command("fix integrate all nve/sphere");
-  dem.command("timestep " + std::to_string(dt));
+  FiltrationTest::coupledDrag(dem, mu, rho_f, dt);
 
   CartesianField fluid({0, 0, 0}, {1e-3, 1e-3, 1e-3}, {8, 8, 8}, rho_f, [U](const Vec3 &) { return U; },
                        [](const Vec3 &) { return 0.0; });
@@ -86,19 +79,14 @@ TEST(Coupler, AuxiliaryPointsPressureForceOnLargeParticles)
   const Vec3 G = {1e4, -5e3, 2e3};                              // Pa/m
   const double dt = 10 * rho_p * big * big / (18 * mu);
   DemHost dem(MPI_COMM_WORLD, {"-log", "none", "-screen", "none"});
+  FiltrationTest::openDeck(dem, "-1e-3", "2e-3");
   for (const std::string &line :
-       {std::string("atom_style granular"), std::string("atom_modify map array sort 0 0.0"),
-        std::string("boundary f f f"), std::string("newton off"), std::string("communicate single vel yes"),
-        std::string("units si"), std::string("region box block -1e-3 2e-3 -1e-3 2e-3 -1e-3 2e-3 units box"),
-        std::string("create_box 1 box"), std::string("pair_style none"),
-        std::string("create_atoms 1 single 5e-4 5e-4 5e-4 units box"),
+       {std::string("create_atoms 1 single 5e-4 5e-4 5e-4 units box"),
         std::string("create_atoms 1 single 2e-4 8e-4 2e-4 units box"),
         "set atom 1 diameter " + std::to_string(big) + " density " + std::to_string(rho_p),
-        "set atom 2 diameter " + std::to_string(small) + " density " + std::to_string(rho_p),
-        "fix drag all filtration/drag law stokes mu " + std::to_string(mu) + " rho_f " + std::to_string(rho_f) +
-            " flow coupled",
-        std::string("fix integrate all nve/sphere"), "timestep " + std::to_string(dt)})
+        "set atom 2 diameter " + std::to_string(small) + " density " + std::to_string(rho_p)})
     dem.command(line);
+  FiltrationTest::coupledDrag(dem, mu, rho_f, dt);
   CartesianField fluid({0, 0, 0}, {1e-3, 1e-3, 1e-3}, {10, 10, 10}, rho_f, [](const Vec3 &) { return Vec3{0, 0, 0}; },
                        [G](const Vec3 &x) { return 2e5 + G[0] * x[0] + G[1] * x[1] + G[2] * x[2]; });
   CouplingSettings settings;
@@ -120,13 +108,4 @@ TEST(Coupler, AuxiliaryPointsPressureForceOnLargeParticles)
       EXPECT_NEAR(v[k], expected, 1e-9 * V * 1e4 / beta);
     }
   }
-}
-
-int main(int argc, char **argv)
-{
-  MPI_Init(&argc, &argv);
-  ::testing::InitGoogleTest(&argc, argv);
-  const int status = RUN_ALL_TESTS();
-  MPI_Finalize();
-  return status;
 }

@@ -10,6 +10,7 @@
 #include "cartesian_field.h"
 #include "coupler.h"
 #include "dem_host.h"
+#include "dem_test_support.h"
 
 using namespace Filtration;
 
@@ -23,23 +24,14 @@ TEST(CouplerMpi, OwnerBasedSamplingAcrossDifferentDecompositions)
   const double dt = 10 * rho_p * d * d / (18 * mu);
   const Vec3 U = {0.01, -0.004, 0.002};
   DemHost dem(MPI_COMM_WORLD, {"-log", "none", "-screen", "none"});
-  for (const std::string &line :
-       {std::string("atom_style granular"), std::string("atom_modify map array sort 0 0.0"),
-        std::string("boundary f f f"), std::string("newton off"), std::string("communicate single vel yes"),
-        std::string("units si"), std::string("processors 1 2 1"),
-        std::string("region box block 0 1e-3 0 1e-3 0 1e-3 units box"), std::string("create_box 1 box"),
-        std::string("pair_style none")})
-    dem.command(line);
+  FiltrationTest::openDeck(dem, "0", "1e-3", "f f f", "processors 1 2 1");
   std::mt19937 rng(11);                                   // same sequence on both ranks
   std::uniform_real_distribution<double> pos(5e-5, 9.5e-4);
   for (int i = 0; i < 40; ++i)
     dem.command("create_atoms 1 single " + std::to_string(pos(rng)) + " " + std::to_string(pos(rng)) + " " +
                 std::to_string(pos(rng)) + " units box");
   dem.command("set type 1 diameter " + std::to_string(d) + " density " + std::to_string(rho_p));
-  dem.command("fix drag all filtration/drag law stokes mu " + std::to_string(mu) + " rho_f " +
-              std::to_string(rho_f) + " flow coupled");
-  dem.command("fix integrate all nve/sphere");
-  dem.command("timestep " + std::to_string(dt));
+  FiltrationTest::coupledDrag(dem, mu, rho_f, dt);
 
   const double x0 = rank * 5e-4;
   CartesianField fluid({x0, 0, 0}, {x0 + 5e-4, 1e-3, 1e-3}, {4, 8, 8}, rho_f, [U](const Vec3 &) { return U; },
@@ -85,18 +77,4 @@ TEST(CouplerMpi, OwnerBasedSamplingAcrossDifferentDecompositions)
     EXPECT_NEAR(toFluidAll[k], -gainedAll[k], 1e-12 * std::fabs(gainedAll[k]));
     EXPECT_NEAR(cellsAll[k], lastAll[k], 1e-12 * std::fabs(lastAll[k]));
   }
-}
-
-int main(int argc, char **argv)
-{
-  MPI_Init(&argc, &argv);
-  ::testing::InitGoogleTest(&argc, argv);
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  if (rank != 0) ::testing::GTEST_FLAG(output) = "";
-  const int status = RUN_ALL_TESTS();
-  int worst = status;
-  MPI_Allreduce(&status, &worst, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-  MPI_Finalize();
-  return worst;
 }

@@ -44,12 +44,3 @@ TEST(DemHost, PluginFixesAreRegistered)
 }
 
 }  // namespace
-
-int main(int argc, char **argv)
-{
-  MPI_Init(&argc, &argv);
-  ::testing::InitGoogleTest(&argc, argv);
-  const int status = RUN_ALL_TESTS();
-  MPI_Finalize();
-  return status;
-}

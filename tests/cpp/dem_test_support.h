@@ -1,0 +1,34 @@
+// Shared opening of the LIGGGHTS decks the C++ tests build command by command.
+#ifndef FILTRATION_DEM_TEST_SUPPORT_H
+#define FILTRATION_DEM_TEST_SUPPORT_H
+
+#include <string>
+#include "dem_host.h"
+
+namespace FiltrationTest {
+
+//- Granular atoms in SI units in the box [lo, hi]^3, no pair style; extra commands (e.g. a
+//  processors grid) go before the box is created.
+inline void openDeck(Filtration::DemHost &dem, const std::string &lo, const std::string &hi,
+                     const std::string &boundary = "f f f", const std::string &beforeBox = "")
+{
+  for (const std::string &line :
+       {std::string("atom_style granular"), std::string("atom_modify map array sort 0 0.0"), "boundary " + boundary,
+        std::string("newton off"), std::string("communicate single vel yes"), std::string("units si"), beforeBox,
+        "region box block " + lo + " " + hi + " " + lo + " " + hi + " " + lo + " " + hi + " units box",
+        std::string("create_box 1 box"), std::string("pair_style none")})
+    if (!line.empty()) dem.command(line);
+}
+
+//- Coupled Stokes drag and the integrator: what every coupler test deck ends with.
+inline void coupledDrag(Filtration::DemHost &dem, double mu, double rho_f, double dt)
+{
+  dem.command("fix drag all filtration/drag law stokes mu " + std::to_string(mu) + " rho_f " +
+              std::to_string(rho_f) + " flow coupled");
+  dem.command("fix integrate all nve/sphere");
+  dem.command("timestep " + std::to_string(dt));
+}
+
+}  // namespace FiltrationTest
+
+#endif
