@@ -10,13 +10,6 @@ namespace Filtration {
 
 namespace {
 
-struct Request
-{
-  long tag;
-  double x[3];
-  double r;
-};
-
 struct SourceItem
 {
   long cell;
@@ -60,84 +53,109 @@ std::vector<int> Coupler::ranksHolding(const Vec3 &lo, const Vec3 &hi) const
   return ranks;
 }
 
-Coupler::Sample Coupler::sampleHere(long tag, const Vec3 &x, double r, long cell) const
+std::vector<Coupler::PointSample> Coupler::resolve(const std::vector<PointQuery> &queries, bool pressure) const
 {
-  Sample s{tag, 1, cell, {0, 0, 0}, {0, 0, 0}, 0};
-  const Vec3 u = fluid_.velocity(cell, x);
-  for (int k = 0; k < 3; ++k) s.u[k] = u[k];
-  if (2.0 * r <= settings_.apThreshold * fluid_.cellSize(cell)) return s;
-  // auxiliary points: all must lie on this rank's part, else the centre sample stands
-  std::vector<double> p;
-  Vec3 sum = {0, 0, 0};
-  long hint = cell;
-  for (const Vec3 &n : apNormals_) {
-    const Vec3 y = {x[0] + r * n[0], x[1] + r * n[1], x[2] + r * n[2]};
-    hint = fluid_.locate(y, hint);
-    if (hint < 0) return s;
-    const Vec3 uy = fluid_.velocity(hint, y);
-    for (int k = 0; k < 3; ++k) sum[k] += uy[k] / apNormals_.size();
-    p.push_back(fluid_.pressure(hint, y));
+  auto sampleAt = [&](const PointQuery &q, long cell) {
+    const Vec3 x = {q.x[0], q.x[1], q.x[2]};
+    const Vec3 u = fluid_.velocity(cell, x);
+    return PointSample{rank_, cell, u, pressure ? fluid_.pressure(cell, x) : 0.0, fluid_.cellSize(cell)};
+  };
+  std::vector<PointSample> result(queries.size(), PointSample{-1, -1, {0, 0, 0}, 0.0, 0.0});
+  std::vector<std::vector<PointQuery>> requests(nprocs_);
+  for (size_t k = 0; k < queries.size(); ++k) {
+    const Vec3 x = {queries[k].x[0], queries[k].x[1], queries[k].x[2]};
+    const long cell = fluid_.locate(x, queries[k].hint);
+    if (cell >= 0) {
+      result[k] = sampleAt(queries[k], cell);
+      continue;
+    }
+    for (int r : ranksHolding(x, x))
+      if (r != rank_) requests[r].push_back({static_cast<int>(k), -1, {x[0], x[1], x[2]}});
   }
-  const Vec3 Fp = auxiliaryPointPressureForce(r, apNormals_, p);
-  for (int k = 0; k < 3; ++k) {
-    s.u[k] = sum[k];
-    s.Fp[k] = Fp[k];
+  // every rank takes part in the exchange, also with nothing to ask
+  std::vector<int> from;
+  const std::vector<PointQuery> asked = exchangeWithRanks(comm_, requests, &from);
+  std::vector<std::vector<PointValue>> replies(nprocs_);
+  for (size_t k = 0; k < asked.size(); ++k) {
+    const long cell = fluid_.locate({asked[k].x[0], asked[k].x[1], asked[k].x[2]}, -1);
+    if (cell < 0) continue;
+    const PointSample s = sampleAt(asked[k], cell);
+    replies[from[k]].push_back({asked[k].slot, cell, {s.u[0], s.u[1], s.u[2]}, s.p, s.cellSize});
   }
-  s.withPoints = 1;
-  return s;
+  std::vector<int> owner;
+  const std::vector<PointValue> answered = exchangeWithRanks(comm_, replies, &owner);
+  for (size_t k = 0; k < answered.size(); ++k) {
+    PointSample &s = result[answered[k].slot];
+    if (s.rank >= 0) continue;                       // the first owner found wins
+    s = {owner[k], answered[k].cell, {answered[k].u[0], answered[k].u[1], answered[k].u[2]}, answered[k].p,
+         answered[k].cellSize};
+  }
+  return result;
 }
 
 void Coupler::exchange()
 {
   dem_.bindProperties();
-  std::map<long, std::pair<int, Sample>> samples;
-  std::map<long, long> hints;
-  std::vector<std::vector<Request>> requests(nprocs_);
-  std::map<long, int> indexOfTag;
-  for (int i = 0; i < dem_.nLocal(); ++i) {
-    const long tag = dem_.tag(i);
-    indexOfTag[tag] = i;
-    const Vec3 x = dem_.position(i);
-    const auto h = hint_.find(tag);
-    const long cell = fluid_.locate(x, h == hint_.end() ? -1 : h->second);
-    if (cell >= 0) {
-      samples[tag] = {rank_, sampleHere(tag, x, dem_.radius(i), cell)};
-      hints[tag] = cell;
-      continue;
-    }
-    for (int r : ranksHolding(x, x))
-      if (r != rank_) requests[r].push_back({tag, {x[0], x[1], x[2]}, dem_.radius(i)});
+  const int n = dem_.nLocal();
+  // 1. particle centres, from the cell the particle was sampled in last time when this rank owns it
+  std::vector<PointQuery> centres(n);
+  std::vector<Vec3> x(n);
+  for (int i = 0; i < n; ++i) {
+    x[i] = dem_.position(i);
+    int owner;
+    long cell;
+    dem_.sampleOwner(i, owner, cell);
+    centres[i] = {i, owner == rank_ ? cell : -1, {x[i][0], x[i][1], x[i][2]}};
   }
-  // owners answer the particles they hold; the first owner found wins
-  std::vector<int> from;
-  const std::vector<Request> asked = exchangeWithRanks(comm_, requests, &from);
-  std::vector<std::vector<Sample>> replies(nprocs_);
-  for (size_t k = 0; k < asked.size(); ++k) {
-    const Vec3 x = {asked[k].x[0], asked[k].x[1], asked[k].x[2]};
-    const long cell = fluid_.locate(x, -1);
-    if (cell >= 0) replies[from[k]].push_back(sampleHere(asked[k].tag, x, asked[k].r, cell));
-  }
-  std::vector<int> owner;
-  const std::vector<Sample> answered = exchangeWithRanks(comm_, replies, &owner);
-  for (size_t k = 0; k < answered.size(); ++k)
-    if (!samples.count(answered[k].tag)) samples[answered[k].tag] = {owner[k], answered[k]};
+  const std::vector<PointSample> centre = resolve(centres, false);
 
+  // 2. auxiliary points of the particles larger than apThreshold cells (where their centre is)
+  std::vector<PointQuery> points;
+  std::vector<int> firstPoint(n, -1);
+  const int M = static_cast<int>(apNormals_.size());
+  for (int i = 0; i < n; ++i) {
+    const double r = dem_.radius(i);
+    if (centre[i].rank < 0 || 2.0 * r <= settings_.apThreshold * centre[i].cellSize) continue;
+    firstPoint[i] = static_cast<int>(points.size());
+    for (int m = 0; m < M; ++m) {
+      const Vec3 &nm = apNormals_[m];
+      points.push_back({static_cast<int>(points.size()), centre[i].rank == rank_ ? centre[i].cell : -1,
+                        {x[i][0] + r * nm[0], x[i][1] + r * nm[1], x[i][2] + r * nm[2]}});
+    }
+  }
+  // collective: ranks without large particles take part with an empty list
+  int anyPoints = !points.empty(), everywhere = 0;
+  MPI_Allreduce(&anyPoints, &everywhere, 1, MPI_INT, MPI_MAX, comm_);
+  const std::vector<PointSample> ap = everywhere ? resolve(points, true) : std::vector<PointSample>();
+
+  // 3. hand the samples to LIGGGHTS; particles found on no rank are outside the fluid
   std::vector<long> outside;
   withAuxiliaryPoints_ = sampledRemotely_ = 0;
-  for (const auto &entry : indexOfTag) {
-    const auto s = samples.find(entry.first);
-    if (s == samples.end()) {
-      outside.push_back(entry.first);
+  std::vector<double> p(M);
+  for (int i = 0; i < n; ++i) {
+    if (centre[i].rank < 0) {
+      outside.push_back(dem_.tag(i));
       continue;
     }
-    const Sample &smp = s->second.second;
-    dem_.setSampleOwner(entry.second, s->second.first, smp.cell);
-    dem_.setFluidVelocity(entry.second, {smp.u[0], smp.u[1], smp.u[2]});
-    dem_.setFluidForce(entry.second, {smp.Fp[0], smp.Fp[1], smp.Fp[2]});
-    withAuxiliaryPoints_ += smp.withPoints;
-    sampledRemotely_ += s->second.first != rank_;
+    Vec3 u = centre[i].u, Fp = {0, 0, 0};
+    bool allPoints = firstPoint[i] >= 0;
+    for (int m = 0; allPoints && m < M; ++m) allPoints = ap[firstPoint[i] + m].rank >= 0;
+    if (allPoints) {
+      // a point outside the fluid (inside a wall the particle touches) leaves the centre sample
+      u = {0, 0, 0};
+      for (int m = 0; m < M; ++m) {
+        const PointSample &s = ap[firstPoint[i] + m];
+        for (int k = 0; k < 3; ++k) u[k] += s.u[k] / M;
+        p[m] = s.p;
+      }
+      Fp = auxiliaryPointPressureForce(dem_.radius(i), apNormals_, p);
+      ++withAuxiliaryPoints_;
+    }
+    dem_.setSampleOwner(i, centre[i].rank, centre[i].cell);
+    dem_.setFluidVelocity(i, u);
+    dem_.setFluidForce(i, Fp);
+    sampledRemotely_ += centre[i].rank != rank_;
   }
-  hint_.swap(hints);
   removedOutside_ += dem_.remove(outside);
 }
 
@@ -153,6 +171,7 @@ void Coupler::feedback()
   lastFluidForce_ = {0, 0, 0};
   std::vector<std::vector<SourceItem>> items(nprocs_);
   std::vector<std::vector<StuckSphere>> spheres(nprocs_);
+  if (settings_.momentumFeedback) items[rank_].reserve(dem_.nLocal());
   for (int i = 0; i < dem_.nLocal(); ++i) {
     // the sample travels with the particle: LIGGGHTS may have moved it to another rank since
     int owner;
@@ -166,15 +185,15 @@ void Coupler::feedback()
     SourceItem item{cell, 3.0 * M_PI * settings_.mu * d * dragCorrection(settings_.law, Re),
                     {u[0], u[1], u[2]}, {J[0] / interval, J[1] / interval, J[2] / interval}};
     for (int k = 0; k < 3; ++k) lastFluidForce_[k] -= item.D[k];
-    items[owner].push_back(item);
+    if (settings_.momentumFeedback) items[owner].push_back(item);
     if (settings_.deposit && dem_.state(i) == IMMOBILISED) {
       const double r = dem_.radius(i);
       for (int rk : ranksHolding({x[0] - r, x[1] - r, x[2] - r}, {x[0] + r, x[1] + r, x[2] + r}))
         spheres[rk].push_back({{x[0], x[1], x[2]}, r});
     }
   }
-  const std::vector<SourceItem> mine = exchangeWithRanks(comm_, items);
-  if (settings_.momentumFeedback) {
+  if (settings_.momentumFeedback) {                 // the same on every rank
+    const std::vector<SourceItem> mine = exchangeWithRanks(comm_, items);
     fluid_.clearMomentumSource();
     std::vector<ParticleDrag> drag;
     for (const SourceItem &it : mine)

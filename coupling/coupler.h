@@ -7,8 +7,8 @@
                   found on no rank are outside the mesh: removed from LIGGGHTS and counted.
                   The owner samples the fluid velocity for the drag fix; particles larger than
                   apThreshold cells sample M auxiliary points instead (their average velocity
-                  for the drag, -A_hp sum p_i n_i as a pressure force) when all points lie on
-                  the owner's part.
+                  for the drag, -A_hp sum p_i n_i as a pressure force) when all points lie
+                  in the fluid, each sampled on the rank owning it.
      advance():   N DEM steps (the drag fix integrates the stiff drag exactly each step)
      feedback():  momentum source from the drag impulse the particles actually received over the
                   interval, sent to the cell where the particle was sampled (the phases exchange
@@ -19,7 +19,6 @@
 #ifndef FILTRATION_COUPLER_H
 #define FILTRATION_COUPLER_H
 
-#include <map>
 #include <vector>
 #include "core/deposit_field.h"
 #include "core/drag_laws.h"
@@ -55,16 +54,6 @@ public:
   //- Force on the fluid from this rank's particles in the last feedback [N]
   const Vec3 &lastFluidForce() const { return lastFluidForce_; }
 
-  struct Sample
-  {
-    long tag;
-    int found;
-    long cell;        // on the owner rank
-    double u[3];      // fluid velocity for the drag
-    double Fp[3];     // auxiliary-point pressure force
-    int withPoints;
-  };
-
 private:
   DemHost &dem_;
   FluidField &fluid_;
@@ -73,11 +62,35 @@ private:
   int rank_ = 0, nprocs_ = 1;
   std::vector<Vec3> boundsLo_, boundsHi_;   // every rank's mesh part
   std::vector<Vec3> apNormals_;
-  std::map<long, long> hint_;               // last local cell of each particle
   long removedOutside_ = 0, withAuxiliaryPoints_ = 0, sampledRemotely_ = 0;
   Vec3 lastFluidForce_ = {0, 0, 0};
 
-  Sample sampleHere(long tag, const Vec3 &x, double r, long cell) const;
+  // a fluid sample at one point (a particle centre or one of its auxiliary points)
+  struct PointQuery
+  {
+    int slot;        // index in the requester's query list
+    long hint;       // last cell on the answering rank, -1: search
+    double x[3];
+  };
+  struct PointValue  // as sent back by the owner
+  {
+    int slot;
+    long cell;
+    double u[3];
+    double p;
+    double cellSize;
+  };
+  struct PointSample
+  {
+    int rank;        // owner of the cell, -1: the point is on no rank's part (outside the fluid)
+    long cell;
+    Vec3 u;
+    double p;        // only when asked for
+    double cellSize;
+  };
+  //- Sample every query point on the rank owning it: here first, else the ranks whose bounding
+  //  box holds it (collective: every rank calls it, also with no queries).
+  std::vector<PointSample> resolve(const std::vector<PointQuery> &queries, bool pressure) const;
   std::vector<int> ranksHolding(const Vec3 &lo, const Vec3 &hi) const;
 };
 

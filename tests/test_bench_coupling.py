@@ -1,8 +1,11 @@
 """Benchmark (opt-in: -m bench): cost of the coupling in a coupled run against the particle count.
 
-channelParticles with 1e3, 1e4 and 1e5 particles (5 um for 1e5, to keep the release region
-below 3 % solid): coupling time (locate, sample, exchange, momentum source, deposit) as a
-fraction of the coupled run and in ns per particle per coupling, one session.
+channelParticles with 1e3, 1e4 and 1e5 particles (4 um for 1e5, to keep the release region
+near 1 % solid): coupling time (fluid interpolation set-up, locate, sample, exchange, momentum
+source, deposit) as a fraction of the coupled run and in ns per particle per coupling, one
+session. The scene is contact-free (no pair style, drag only), the cheapest possible DEM step,
+so the fraction is an upper bound; it is shown for 5 and 25 DEM steps per coupling interval
+(the same interval, 5e-4 s, split finer), and for both fluid interpolations at 1e5 particles.
 """
 import pytest
 
@@ -12,12 +15,19 @@ from conftest import run_case
 @pytest.mark.bench
 def test_coupling_cost_against_particle_count(tmp_path):
     rows = []
-    for n, d in ((1000, 1e-5), (10000, 1e-5), (100000, 4e-6)):
-        res = run_case("channelParticles", tmp_path / f"n{n}", f"n_particles={n}", f"particle_diameter={d}")
-        rows.append((n, res["coupling_time_s"], res["dem_time_s"], res["coupled_run_time_s"],
-                     res["coupling_ns_per_particle"], res["max_particle_velocity_error"]))
-    print("\nparticles  coupling[s]  DEM[s]  coupled run[s]  coupling fraction  ns/particle/coupling  max u error")
-    for n, c, dem, total, ns, err in rows:
-        print(f"{n:9d} {c:11.3f} {dem:7.3f} {total:14.3f} {c / total:17.1%} {ns:20.0f} {err:12.2e}")
-    # the measured cost must at least scale linearly: ns per particle within a factor 3
-    assert max(r[4] for r in rows) < 3 * min(r[4] for r in rows)
+    runs = [(n, d, 5, "cellGradient") for n, d in ((1000, 1e-5), (10000, 1e-5), (100000, 4e-6))]
+    runs += [(100000, 4e-6, 25, "cellGradient"), (100000, 4e-6, 5, "cellPoint")]
+    for n, d, steps, interpolation in runs:
+        res = run_case("channelParticles", tmp_path / f"n{n}-{steps}-{interpolation}", f"n_particles={n}",
+                       f"particle_diameter={d}", f"dem_steps={steps}", f"dem_dt={5e-4 / steps!r}",
+                       f"interpolation={interpolation}")
+        rows.append((n, steps, interpolation, res["coupling_time_s"], res["dem_time_s"], res["coupled_run_time_s"],
+                     res["coupling_ns_per_particle"]))
+    print("\nparticles  DEM steps/coupling  interpolation  coupling[s]  DEM[s]  coupled run[s]  coupling fraction"
+          "  ns/particle/coupling")
+    for n, steps, interpolation, c, dem, total, ns in rows:
+        print(f"{n:9d} {steps:19d} {interpolation:>14s} {c:12.3f} {dem:7.3f} {total:15.3f} {c / total:18.1%}"
+              f" {ns:21.0f}")
+    # the cost must at least scale linearly: ns per particle within a factor 3 over 1e3-1e5
+    per_particle = [r[6] for r in rows[:3]]
+    assert max(per_particle) < 3 * min(per_particle)

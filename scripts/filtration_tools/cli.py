@@ -79,7 +79,12 @@ def parser():
 
 
 def main(argv=None):
-    args = parser().parse_args(argv)
+    argv = sys.argv[1:] if argv is None else list(argv)
+    if argv[:1] == ["test"] and argv[1:2] not in (["-h"], ["--help"]):
+        # everything after `test` goes to pytest as given (argparse's REMAINDER refuses a leading -m)
+        args = argparse.Namespace(command="test", func=cmd_test, pytest_args=argv[1:])
+    else:
+        args = parser().parse_args(argv)
     try:
         return args.func(args)
     except UsageError as e:

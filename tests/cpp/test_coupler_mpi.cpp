@@ -78,3 +78,41 @@ TEST(CouplerMpi, OwnerBasedSamplingAcrossDifferentDecompositions)
     EXPECT_NEAR(cellsAll[k], lastAll[k], 1e-12 * std::fabs(lastAll[k]));
   }
 }
+
+// A particle of 3 cells straddling the fluid's rank boundary (x = 5e-4) in a linear pressure
+// field: its auxiliary points are sampled on both ranks, and it settles at the Stokes velocity
+// -V grad p / (3 pi mu d), exactly as in serial (M = 48 is exact for linear pressure).
+TEST(CouplerMpi, AuxiliaryPointsAcrossTheRankBoundary)
+{
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  const double mu = 0.05, rho_f = 850.0, rho_p = 2500.0, big = 4e-4;
+  const Vec3 G = {1e4, -5e3, 2e3};                              // Pa/m
+  const double dt = 10 * rho_p * big * big / (18 * mu);
+  DemHost dem(MPI_COMM_WORLD, {"-log", "none", "-screen", "none"});
+  FiltrationTest::openDeck(dem, "-1e-3", "2e-3", "f f f", "processors 1 2 1");
+  dem.command("create_atoms 1 single 5e-4 5e-4 5e-4 units box");
+  dem.command("set atom 1 diameter " + std::to_string(big) + " density " + std::to_string(rho_p));
+  FiltrationTest::coupledDrag(dem, mu, rho_f, dt);
+  const double x0 = rank * 5e-4;
+  CartesianField fluid({x0, 0, 0}, {x0 + 5e-4, 1e-3, 1e-3}, {4, 8, 8}, rho_f, [](const Vec3 &) { return Vec3{0, 0, 0}; },
+                       [G](const Vec3 &x) { return 2e5 + G[0] * x[0] + G[1] * x[1] + G[2] * x[2]; });
+  CouplingSettings settings;
+  settings.mu = mu;
+  settings.demStepsPerInterval = 5;
+  Coupler coupler(dem, fluid, settings);
+  for (int interval = 0; interval < 4; ++interval) {
+    coupler.exchange();
+    long with = coupler.withAuxiliaryPoints(), withAll = 0;
+    MPI_Allreduce(&with, &withAll, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
+    EXPECT_EQ(withAll, 1);
+    coupler.advance();
+    coupler.feedback();
+  }
+  const double V = M_PI / 6 * big * big * big, beta = 3 * M_PI * mu * big;
+  for (int i = 0; i < dem.nLocal(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      std::printf("  rank %d: v[%d] %.12e expected %.12e\n", rank, k, dem.velocity(i)[k], -V * G[k] / beta);
+      EXPECT_NEAR(dem.velocity(i)[k], -V * G[k] / beta, 1e-9 * V * 1e4 / beta);
+    }
+}

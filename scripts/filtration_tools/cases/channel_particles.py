@@ -23,6 +23,7 @@ PARAMETERS = channel.PARAMETERS + [
     Param("dem_steps", 5, "1", "DEM steps per coupling interval (one fluid step)", lo=1),
     Param("intervals", 20, "1", "coupling intervals after the flow is steady", lo=1),
     Param("seed", 1, "1", "release positions", lo=0),
+    Param("interpolation", "cellGradient", "", "fluid velocity at the particles", choices=("cellPoint", "cellGradient")),
 ]
 
 
@@ -40,6 +41,7 @@ liggghts
     deck                 "{deck}";
     demStepsPerFluidStep {steps};
     dragLaw              stokes;
+    interpolation        {interpolation};
     momentumFeedback     auto;
     deposit              none;
 }}
@@ -60,7 +62,7 @@ def execute(e, out_dir, launch):
         "seed": next_prime(10007 + 2 * e["seed"])}.items())
         + (DECKS / "in.channelParticles").read_text()
         + f"dump parts all custom {total_steps} {case / 'particles.dump'} id y vx vy vz\n")
-    (case / "constant" / "couplingProperties").write_text(COUPLING.format(deck=deck, steps=e["dem_steps"]))
+    (case / "constant" / "couplingProperties").write_text(COUPLING.format(deck=deck, steps=e["dem_steps"], interpolation=e["interpolation"]))
     params = (case / "parameters").read_text()
     t0 = read_pressure_drop(case)[-1][0]
     dt = e["coupling_interval"]

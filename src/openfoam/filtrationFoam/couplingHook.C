@@ -121,9 +121,15 @@ Foam::couplingHook::couplingHook
     settings.momentumFeedback = feedsMomentum_ = chosen.momentumFeedback;
     settings.apThreshold = chosen.auxiliaryPoints ? plan.apThreshold : GREAT;
 
+    const foamFluidField::interpolationType interpolation = foamFluidField::interpolationNames.getOrDefault
+    (
+        "interpolation", dict, foamFluidField::interpolationType::cellGradient
+    );
+    Info<< "fluid at the particles: " << foamFluidField::interpolationNames[interpolation] << " interpolation"
+        << endl;
     fluid_.reset(new foamFluidField
     (
-        U, p, rho.value(), particleKsp, particleForce, darcy.active() ? &darcy.field() : nullptr
+        U, p, rho.value(), particleKsp, particleForce, darcy.active() ? &darcy.field() : nullptr, interpolation
     ));
     coupler_.reset(new Filtration::Coupler(*dem_, *fluid_, settings));
 }

@@ -1,40 +1,86 @@
 #include "foamFluidField.H"
 #include "treeDataCell.H"
 #include "indexedOctree.H"
+#include "leastSquaresGrad.H"
+
+const Foam::Enum<Foam::foamFluidField::interpolationType> Foam::foamFluidField::interpolationNames
+({
+    { interpolationType::cellPoint, "cellPoint" },
+    { interpolationType::cellGradient, "cellGradient" },
+});
 
 Foam::foamFluidField::foamFluidField
 (
     const volVectorField& U, const volScalarField& p, scalar rho,
-    volScalarField& Ksp, volVectorField& F, volScalarField* deposit
+    volScalarField& Ksp, volVectorField& F, volScalarField* deposit,
+    interpolationType interpolation
 )
 :
-    mesh_(U.mesh()), U_(U), p_(p), rho_(rho), Ksp_(Ksp), F_(F), deposit_(deposit)
+    mesh_(U.mesh()), U_(U), p_(p), rho_(rho), Ksp_(Ksp), F_(F), deposit_(deposit),
+    interpolation_(interpolation), cellSize_(Foam::cbrt(mesh_.V().field()))
 {
     update();
 }
 
 void Foam::foamFluidField::update()
 {
-    Uint_.reset(new interpolationCellPoint<vector>(U_));
-    pint_.reset(new interpolationCellPoint<scalar>(p_));
+    if (interpolation_ == interpolationType::cellPoint)
+    {
+        Uint_.reset(new interpolationCellPoint<vector>(U_));
+        pint_.reset(new interpolationCellPoint<scalar>(p_));
+        return;
+    }
+    // least squares: exact for a linear field on any mesh, boundary values included
+    gradU_.reset(new volTensorField(fv::leastSquaresGrad<vector>(mesh_).calcGrad(U_, "gradU")));
+    gradp_.reset(new volVectorField(fv::leastSquaresGrad<scalar>(mesh_).calcGrad(p_, "gradp")));
 }
 
 long Foam::foamFluidField::locate(const Filtration::Vec3& x, long hint) const
 {
+    // walk from the hint cell across the face the point lies furthest beyond (face planes:
+    // exact for convex cells with planar faces); leaving through a boundary face or a
+    // non-convex cell that makes the walk cycle falls back to the cell octree
     const point pt(toPoint(x));
-    if (hint >= 0 && hint < mesh_.nCells() && mesh_.pointInCell(pt, label(hint))) return hint;
+    const vectorField& Cf = mesh_.faceCentres();
+    const vectorField& Sf = mesh_.faceAreas();
+    const labelUList& own = mesh_.faceOwner();
+    const labelUList& nei = mesh_.faceNeighbour();
+    label c = (hint >= 0 && hint < mesh_.nCells()) ? label(hint) : -1;
+    for (int step = 0; c >= 0 && step < maxWalk_; ++step)
+    {
+        label exit = -1;
+        scalar furthest = 0;
+        for (const label f : mesh_.cells()[c])
+        {
+            const scalar side = ((pt - Cf[f]) & Sf[f])*(own[f] == c ? 1 : -1);
+            if (side <= 0) continue;                // inside this face's plane: no root needed
+            const scalar beyond = side/mag(Sf[f]);
+            if (beyond > furthest)
+            {
+                furthest = beyond;
+                exit = f;
+            }
+        }
+        if (exit < 0) return c;
+        c = mesh_.isInternalFace(exit) ? (own[exit] == c ? nei[exit] : own[exit]) : -1;
+    }
     return mesh_.findCell(pt);
 }
 
 Filtration::Vec3 Foam::foamFluidField::velocity(long cell, const Filtration::Vec3& x) const
 {
-    const vector u = Uint_->interpolate(toPoint(x), label(cell));
+    const point pt(toPoint(x));
+    const vector u = interpolation_ == interpolationType::cellPoint ? Uint_->interpolate(pt, label(cell))
+        : U_[cell] + ((pt - mesh_.C()[cell]) & gradU_()[cell]);
     return {u.x(), u.y(), u.z()};
 }
 
 double Foam::foamFluidField::pressure(long cell, const Filtration::Vec3& x) const
 {
-    return rho_*pint_->interpolate(toPoint(x), label(cell));     // kinematic -> Pa
+    const point pt(toPoint(x));
+    const scalar pk = interpolation_ == interpolationType::cellPoint ? pint_->interpolate(pt, label(cell))
+        : p_[cell] + ((pt - mesh_.C()[cell]) & gradp_()[cell]);
+    return rho_*pk;                                                // kinematic -> Pa
 }
 
 void Foam::foamFluidField::localBounds(Filtration::Vec3& lo, Filtration::Vec3& hi) const

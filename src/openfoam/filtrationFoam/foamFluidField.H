@@ -4,9 +4,13 @@ Class
 
 Description
     The OpenFOAM side of the coupling: implements Filtration::FluidField (coupling/core) on the
-    solver's mesh and fields. Velocity and pressure are interpolated cell-point to the query
-    position; momentum sources go to particleKsp / particleForce, deposits to the Darcy model's
-    field. Particles are located by their last cell first, then by the mesh's cell octree.
+    solver's mesh and fields. Velocity and pressure at a query position come from one of
+      cellPoint:     OpenFOAM's interpolationCellPoint (linear on the cell's tetrahedra of the
+                     cell-point values; continuous across faces);
+      cellGradient:  the cell value plus its least-squares gradient times (x - C) (second order,
+                     exact for linear fields, no tetrahedron search: several times cheaper);
+     momentum sources go to particleKsp / particleForce, deposits to the Darcy model's
+    field. Particles are located by a face walk from their last cell, else by the mesh's cell octree.
 \*---------------------------------------------------------------------------*/
 
 #ifndef foamFluidField_H
@@ -28,8 +32,19 @@ class foamFluidField : public Filtration::FluidField
     volScalarField& Ksp_;
     volVectorField& F_;
     volScalarField* deposit_;
+public:
+    enum class interpolationType { cellPoint, cellGradient };
+    static const Enum<interpolationType> interpolationNames;
+
+private:
+    interpolationType interpolation_;
     autoPtr<interpolationCellPoint<vector>> Uint_;
     autoPtr<interpolationCellPoint<scalar>> pint_;
+    autoPtr<volTensorField> gradU_;
+    autoPtr<volVectorField> gradp_;
+    scalarField cellSize_;
+
+    static constexpr int maxWalk_ = 64;     // cells walked from the hint before searching
 
     static point toPoint(const Filtration::Vec3& x) { return point(x[0], x[1], x[2]); }
 
@@ -37,7 +52,8 @@ public:
     foamFluidField
     (
         const volVectorField& U, const volScalarField& p, scalar rho,
-        volScalarField& Ksp, volVectorField& F, volScalarField* deposit
+        volScalarField& Ksp, volVectorField& F, volScalarField* deposit,
+        interpolationType interpolation
     );
 
     //- Interpolate from the current fields (call once per coupling interval)
@@ -47,7 +63,7 @@ public:
     Filtration::Vec3 velocity(long cell, const Filtration::Vec3& x) const override;
     double pressure(long cell, const Filtration::Vec3& x) const override;
     double cellVolume(long cell) const override { return mesh_.V()[cell]; }
-    double cellSize(long cell) const override { return Foam::cbrt(mesh_.V()[cell]); }
+    double cellSize(long cell) const override { return cellSize_[cell]; }
     Filtration::Vec3 cellCentre(long cell) const override;
     long nCells() const override { return mesh_.nCells(); }
     void localBounds(Filtration::Vec3& lo, Filtration::Vec3& hi) const override;
