@@ -1,9 +1,11 @@
 """filtrationFoam coupled to LIGGGHTS (coupling liggghts): particles in the solved channel flow."""
+import math
 import re
 
 import pytest
 
 from conftest import run_case
+from filtration_tools import references
 from filtration_tools.cases import foam
 from filtration_tools.cases.base import Launch, RunFailed
 
@@ -41,3 +43,35 @@ def test_particles_follow_solved_channel_flow_on_two_ranks(tmp_path, check):
     res = run_case("channelParticles", tmp_path / "run", np=2)
     check("max |u_p - u(y)| / u_max, 2 ranks", 0.0, res["max_particle_velocity_error"], 0.01)
     check("particles accounted for, 2 ranks", res["injected"], res["particles_in_domain"], 0)
+
+
+def brinkman_cloud(n, kH, height=1.0e-3, length=1.0e-3):
+    """Settings for a uniform cloud of n fixed Stokes spheres in the channel whose drag density
+    n beta / V gives the Brinkman number kH (k^2 = 3 pi n d / V, references.brinkman_slot)."""
+    volume = length * height * length / 4                     # the channel case's depth is L/4
+    d = kH**2 * volume / (height**2 * 3 * math.pi * n)
+    # rho_p so heavy that tau = rho_p d^2 / (18 mu) is 1e4 x the run: the spheres stay put
+    return {"n_particles": n, "particle_diameter": d, "rho_p": 1e21, "release_band": 1.0,
+            "momentum_feedback": "on", "dem_steps": 1, "dem_dt": 5e-4, "intervals": 300}, volume
+
+
+@pytest.mark.e2e
+@pytest.mark.validate
+@pytest.mark.parametrize("np", [1, pytest.param(2, marks=pytest.mark.mpi)])
+def test_fixed_cloud_raises_channel_pressure_drop_as_brinkman(tmp_path, check, np):
+    """Two-way coupling in OpenFOAM: 20 000 fixed spheres spread uniformly over the channel take
+    drag n beta u from the flow, and at the fixed flow rate the pressure drop rises from
+    Poiseuille's to Brinkman's (kH = 2.5: +62 %). Tolerance 2.5 %: the mesh's 0.2 % on Poiseuille
+    plus 3 x the 1/sqrt(N) = 0.7 % scatter of a random cloud's drag density."""
+    settings, volume = brinkman_cloud(20000, 2.5)
+    res = run_case("channelParticles", tmp_path / "run", *(f"{k}={v}" for k, v in settings.items()), np=np)
+    mu, U = res["parameters"]["mu"], res["parameters"]["U"]
+    n = res["particles_in_domain"]
+    beta = 3 * math.pi * mu * settings["particle_diameter"]
+    dp_ref, kH = references.brinkman_slot(mu, U, 1.0e-3, 1.0e-3, n * beta / volume)
+    dp = res["coupled_pressure_drop_pa"]
+    check(f"Brinkman channel dp [Pa], kH {kH:.2f}, {np} rank(s)", dp_ref, dp, 0.025 * dp_ref)
+    check("particles accounted for", settings["n_particles"], n, 0)
+    series = [row[1] for row in res["coupled_pressure_drop_series"]]
+    check("steady: dp change over the last 10 steps (relative)", 0.0, abs(series[-1] / series[-11] - 1), 1e-6)
+    assert dp > 1.5 * res["pressure_drop_pa"], "the cloud must raise the pressure drop (feedback applied)"

@@ -26,6 +26,23 @@ def poiseuille_slot(mu, mean_velocity, length, gap):
     return 12.0 * mu * mean_velocity * length / gap**2, 1.5 * mean_velocity
 
 
+def brinkman_slot(mu, mean_velocity, length, gap, drag_per_volume):
+    """Slot flow through a uniform cloud of fixed Stokes spheres (two-way coupled channel).
+
+    The cloud adds a drag n beta u per unit volume (beta = 3 pi mu d), so
+    mu u'' - n beta u + G = 0 with u(0) = u(h) = 0 (Brinkman):
+      u(y) = G/(mu k^2) [1 - cosh(k (y - h/2))/cosh(k h/2)],  k^2 = n beta / mu,
+      U = G/(mu k^2) [1 - tanh(s)/s],  s = k h/2,
+    so at the mean velocity U the pressure drop is dp = G L = mu k^2 U L / (1 - tanh(s)/s);
+    it tends to Poiseuille's 12 mu U L / h^2 as k -> 0. Returns (dp [Pa], k h).
+    """
+    k = math.sqrt(drag_per_volume / mu)
+    s = 0.5 * k * gap
+    if s < 1e-4:
+        return poiseuille_slot(mu, mean_velocity, length, gap)[0], k * gap
+    return mu * k * k * mean_velocity * length / (1.0 - math.tanh(s) / s), k * gap
+
+
 def darcy_pressure_drop(mu, velocity, length, permeability):
     """Darcy block: dp = mu U L / k, exact."""
     return mu * velocity * length / permeability

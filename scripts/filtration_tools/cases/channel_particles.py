@@ -23,6 +23,9 @@ PARAMETERS = channel.PARAMETERS + [
     Param("dem_steps", 5, "1", "DEM steps per coupling interval (one fluid step)", lo=1),
     Param("intervals", 20, "1", "coupling intervals after the flow is steady", lo=1),
     Param("seed", 1, "1", "release positions", lo=0),
+    Param("release_band", 0.8, "1", "fraction of the height, centred, the particles are released in",
+          lo=0.0, hi=1.0, lo_open=True),
+    Param("momentum_feedback", "auto", "", "particle drag back to the fluid", choices=("auto", "on", "off")),
     Param("interpolation", "cellGradient", "", "fluid velocity at the particles", choices=("cellPoint", "cellGradient")),
 ]
 
@@ -42,7 +45,7 @@ liggghts
     demStepsPerFluidStep {steps};
     dragLaw              stokes;
     interpolation        {interpolation};
-    momentumFeedback     auto;
+    momentumFeedback     {feedback};
     deposit              none;
 }}
 """
@@ -59,10 +62,12 @@ def execute(e, out_dir, launch):
     deck.write_text("".join(f"variable {k} equal {v!r}\n" for k, v in {
         "L": e["length"], "H": e["height"], "depth": e["length"] / 4, "r_p": r_p, "rho_p": e["rho_p"],
         "mu": e["mu"], "rho_f": e["rho_f"], "n": e["n_particles"], "dt": e["dem_dt"],
+        "band": e["release_band"], "skin": max(2 * r_p, 0.01 * e["height"]),
         "seed": next_prime(10007 + 2 * e["seed"])}.items())
         + (DECKS / "in.channelParticles").read_text()
         + f"dump parts all custom {total_steps} {case / 'particles.dump'} id y vx vy vz\n")
-    (case / "constant" / "couplingProperties").write_text(COUPLING.format(deck=deck, steps=e["dem_steps"], interpolation=e["interpolation"]))
+    (case / "constant" / "couplingProperties").write_text(COUPLING.format(deck=deck, steps=e["dem_steps"], interpolation=e["interpolation"],
+                                                                        feedback=e["momentum_feedback"]))
     params = (case / "parameters").read_text()
     t0 = read_pressure_drop(case)[-1][0]
     dt = e["coupling_interval"]
@@ -78,7 +83,10 @@ def execute(e, out_dir, launch):
     times = {"coupling_time_s": float(timing.group(1)), "dem_time_s": float(timing.group(2)),
              "coupling_ns_per_particle": float(timing.group(3)),
              "coupled_run_time_s": float(elapsed[-1]) if elapsed else float("nan")} if timing else {}
-    return {**channel_out, **particle_outputs(case / "particles.dump", e), "coupling_plan": plan, **times}
+    coupled_dp = read_pressure_drop(case)
+    return {**channel_out, **particle_outputs(case / "particles.dump", e), "coupling_plan": plan, **times,
+            "coupled_pressure_drop_pa": coupled_dp[-1][1],
+            "coupled_pressure_drop_series": [[row[0], row[1]] for row in coupled_dp if row[0] > t0]}
 
 
 def particle_outputs(dump, e):

@@ -23,8 +23,7 @@ Foam::couplingHook::couplingHook
 )
 :
     type_(hookType::none),
-    initialisedMpi_(false),
-    feedsMomentum_(false)
+    initialisedMpi_(false)
 {
     const fvMesh& mesh = U.mesh();
     const IOdictionary props
@@ -118,7 +117,7 @@ Foam::couplingHook::couplingHook
         FatalIOErrorInFunction(dict) << e.what() << exit(FatalIOError);
     }
     Info<< chosen.log.c_str() << endl;
-    settings.momentumFeedback = feedsMomentum_ = chosen.momentumFeedback;
+    settings.momentumFeedback = chosen.momentumFeedback;
     settings.apThreshold = chosen.auxiliaryPoints ? plan.apThreshold : GREAT;
 
     const foamFluidField::interpolationType interpolation = foamFluidField::interpolationNames.getOrDefault

@@ -47,7 +47,6 @@ public:
 private:
     hookType type_;
     bool initialisedMpi_;
-    bool feedsMomentum_;
     std::unique_ptr<foamFluidField> fluid_;
     std::unique_ptr<Filtration::DemHost> dem_;
     std::unique_ptr<Filtration::Coupler> coupler_;
@@ -64,9 +63,6 @@ public:
 
     const word& typeName() const { return hookNames[type_]; }
     bool active() const { return type_ != hookType::none; }
-
-    //- Particles act on the fluid (momentum feedback on)
-    bool feedsMomentum() const { return feedsMomentum_; }
 
     //- Exchange with the particles and advance them over one coupling interval
     void beforeFluidStep();

@@ -85,7 +85,7 @@ int main(int argc, char *argv[])
          && mag(UsNew - UsOld) <= steadyTolerance*mag(UsNew);
         dpOld = dpNew;
         UsOld = UsNew;
-        driver.endStep(U, p, phi, !coupling.feedsMomentum());
+        driver.endStep(U, p, phi);
         if (steady)
         {
             Info<< "Steady: pressure drop changed by less than " << steadyTolerance << " (relative)" << nl;

@@ -21,10 +21,6 @@ Foam::flowDriver::flowDriver
     dir_(1, 0, 0),
     Utarget_(0),
     gradP_(0),
-    gradPprev_(0),
-    UsPrev_(0),
-    sensitivity_(0),
-    nSteps_(0),
     length_(0),
     boxVolume_(0)
 {
@@ -54,8 +50,7 @@ Foam::flowDriver::flowDriver
         {
             if (mag(dir_[d]) < 0.5 && span[d] > SMALL && mesh.geometricD()[d] > 0) h = min(h, span[d]);
         }
-        sensitivity_ = sqr(h)/(12*nu.value());
-        gradP_ = Utarget_/sensitivity_;   // first guess: at most the needed force
+        gradP_ = Utarget_*12*nu.value()/sqr(h);   // first guess: at most the needed force
     }
     else
     {
@@ -74,38 +69,18 @@ Foam::dimensionedVector Foam::flowDriver::force() const
     return dimensionedVector("flowDriverForce", dimVelocity/dimTime, gradP_*dir_);
 }
 
-void Foam::flowDriver::endStep
-(
-    volVectorField& U,
-    volScalarField& p,
-    surfaceScalarField& phi,
-    const bool homogeneous
-)
+void Foam::flowDriver::endStep(volVectorField& U, volScalarField& p, surfaceScalarField& phi)
 {
     if (type_ != driverType::fixedFlowRate) return;
 
+    // Creeping flow driven by g_p alone is linear in g_p: scaling g_p, U, phi and p together by
+    // U/U_s keeps every equation satisfied as well as before and meets the flow rate now.
     const scalar Us = superficialVelocity(U);
-    if (homogeneous && mag(Us) > VSMALL)
-    {
-        // Creeping flow driven by g_p alone is linear in g_p: scaling g_p, U, phi and p together
-        // by U/U_s keeps every equation satisfied as well as before and meets the flow rate now.
-        const scalar ratio = Utarget_/Us;
-        gradP_ *= ratio;
-        U.primitiveFieldRef() *= ratio;
-        U.correctBoundaryConditions();
-        phi *= ratio;
-        p *= ratio;
-        return;
-    }
-
-    // Otherwise (explicit sources present) a secant update on the response U_s(g_p).
-    if (nSteps_ > 0 && mag(gradP_ - gradPprev_) > SMALL*mag(gradP_))
-    {
-        const scalar slope = (Us - UsPrev_)/(gradP_ - gradPprev_);
-        if (slope > 0) sensitivity_ = slope;
-    }
-    gradPprev_ = gradP_;
-    UsPrev_ = Us;
-    gradP_ += (Utarget_ - Us)/sensitivity_;
-    ++nSteps_;
+    if (mag(Us) < VSMALL) return;
+    const scalar ratio = Utarget_/Us;
+    gradP_ *= ratio;
+    U.primitiveFieldRef() *= ratio;
+    U.correctBoundaryConditions();
+    phi *= ratio;
+    p *= ratio;
 }

@@ -11,8 +11,11 @@ Description
                            U_s = integral(U . e dV) / V_box (V_box: the domain's bounding-box
                            volume, fibres included: U_s is the face velocity) is brought to `U`:
                            creeping flow is linear in g_p, so g_p, U, phi and p are scaled by
-                           U/U_s together; with explicit particle forces a secant update of g_p
-                           is used instead. The flow rate is held in the steady sense, which is
+                           U/U_s together. With particle sources the scaling is a projection
+                           onto the flow rate: it keeps the same steady state (U/U_s = 1 there)
+                           and converges where a secant on U_s(g_p) diverged (the lagged
+                           pseudo-transient response; Brinkman channel test). The flow rate is
+                           held in the steady sense, which is
                            what creeping, quasi-steady filtration needs; a time-accurate flow
                            rate is set by inlet boundary conditions. (A per-corrector correction
                            as in fvOptions meanVelocityForce diverges once nu dt/dx^2 >> 1.)
@@ -51,10 +54,6 @@ private:
     vector dir_;
     scalar Utarget_;
     scalar gradP_;        // kinematic body force along dir_ [m/s2]
-    scalar gradPprev_;    // fixedFlowRate secant: previous force and response
-    scalar UsPrev_;
-    scalar sensitivity_;  // dU_s/dg_p estimate [s]
-    label nSteps_;
     scalar length_;       // domain length along dir_ [m]
     scalar boxVolume_;    // bounding-box volume [m3]
 
@@ -80,10 +79,8 @@ public:
     //- The kinematic body force along the direction [m/s2]
     scalar gradP() const { return gradP_; }
 
-    //- fixedFlowRate, after a time step: meet the flow rate. With homogeneous = true (no source
-    //  independent of U) g_p, U, phi and p are scaled together (exact for creeping flow);
-    //  otherwise g_p is set for the next step by a secant on U_s(g_p).
-    void endStep(volVectorField& U, volScalarField& p, surfaceScalarField& phi, bool homogeneous);
+    //- fixedFlowRate, after a time step: meet the flow rate by scaling g_p, U, phi and p by U/U_s
+    void endStep(volVectorField& U, volScalarField& p, surfaceScalarField& phi);
 };
 
 }
