@@ -100,11 +100,13 @@ void Coupler::exchange()
   // 1. particle centres, from the cell the particle was sampled in last time when this rank owns it
   std::vector<PointQuery> centres(n);
   std::vector<Vec3> x(n);
+  std::vector<char> fresh(n);                       // never sampled: inserted since the last exchange
   for (int i = 0; i < n; ++i) {
     x[i] = dem_.position(i);
     int owner;
     long cell;
     dem_.sampleOwner(i, owner, cell);
+    fresh[i] = owner < 0;
     centres[i] = {i, owner == rank_ ? cell : -1, {x[i][0], x[i][1], x[i][2]}};
   }
   const std::vector<PointSample> centre = resolve(centres, false);
@@ -154,6 +156,7 @@ void Coupler::exchange()
     dem_.setSampleOwner(i, centre[i].rank, centre[i].cell);
     dem_.setFluidVelocity(i, u);
     dem_.setFluidForce(i, Fp);
+    if (fresh[i] && settings_.releaseAtFluidVelocity) dem_.setVelocity(i, u);
     sampledRemotely_ += centre[i].rank != rank_;
   }
   removedOutside_ += dem_.remove(outside);

@@ -37,6 +37,7 @@ struct CouplingSettings
   DepositMode depositMode = DepositMode::paper;
   double apThreshold = 1.0;        // d_p / d_cell above which a particle samples auxiliary points
   int apPoints = 48;               // M (multiples of 24: exact for linear pressure)
+  bool releaseAtFluidVelocity = false;   // new particles start with the fluid velocity sampled for them
 };
 
 class Coupler

@@ -1,6 +1,8 @@
 #include "dem_host.h"
 
 #include <algorithm>
+#include <fstream>
+#include <iomanip>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -106,6 +108,11 @@ int DemHost::state(int i) const
   return state_ ? static_cast<int>(state_->vector_atom[i]) : MOBILE;
 }
 
+void DemHost::setVelocity(int i, const Vec3 &v)
+{
+  for (int k = 0; k < 3; ++k) lmp_->atom->v[i][k] = v[k];
+}
+
 void DemHost::setFluidVelocity(int i, const Vec3 &u)
 {
   double *a = required(fluidVelocity_)->array_atom[i];
@@ -144,6 +151,31 @@ void DemHost::sampleOwner(int i, int &rank, long &cell) const
   const double *a = required(sampleOwner_)->array_atom[i];
   rank = static_cast<int>(a[0]);
   cell = static_cast<long>(a[1]);
+}
+
+long DemHost::countMoving()
+{
+  bindProperties();
+  long moving = 0, all = 0;
+  for (int i = 0; i < nLocal(); ++i) moving += state(i) != IMMOBILISED;
+  MPI_Allreduce(&moving, &all, 1, MPI_LONG, MPI_SUM, lmp_->world);
+  return all;
+}
+
+void DemHost::writeVariables(const std::vector<std::string> &names, const std::string &path,
+                             const std::vector<std::pair<std::string, double>> &extra)
+{
+  std::vector<std::pair<std::string, double>> values;
+  for (const auto &name : names) values.push_back({name, variable(name)});
+  values.insert(values.end(), extra.begin(), extra.end());
+  int rank = 0;
+  MPI_Comm_rank(lmp_->world, &rank);
+  if (rank != 0) return;
+  std::ofstream out(path);
+  out << std::setprecision(17) << "{";
+  for (size_t k = 0; k < values.size(); ++k) out << (k ? ", " : "") << "\"" << values[k].first << "\": " << values[k].second;
+  out << "}\n";
+  if (!out) lmp_->error->one(FLERR, ("cannot write " + path).c_str());
 }
 
 void DemHost::run(long steps)

@@ -10,6 +10,7 @@
 
 #include <mpi.h>
 #include <string>
+#include <utility>
 #include <vector>
 #include "core/auxiliary_points.h"
 
@@ -42,6 +43,7 @@ public:
   double radius(int i) const;
   double mass(int i) const;
   int state(int i) const;                          // particle_state.h; MOBILE without fix filtration/state
+  void setVelocity(int i, const Vec3 &v);
   void setFluidVelocity(int i, const Vec3 &u);     // needs fix filtration/drag ... flow coupled
   void setFluidForce(int i, const Vec3 &F);        // other fluid force (auxiliary-point pressure)
   Vec3 takeDragImpulse(int i);                     // drag impulse since the last call, then reset
@@ -53,6 +55,12 @@ public:
   void run(long steps);
   //- Remove particles by tag (all ranks call it); returns how many were removed in all.
   long remove(const std::vector<long> &tags);
+  //- Particles not immobilised, on all ranks (collective)
+  long countMoving();
+  //- Evaluate equal-style deck variables (all ranks) and write them with `extra` as one JSON
+  //  object {"NAME": value, ...} to path (rank 0).
+  void writeVariables(const std::vector<std::string> &names, const std::string &path,
+                      const std::vector<std::pair<std::string, double>> &extra = {});
   //- Look the per-particle coupling properties up once (fixes may be redefined between runs):
   //  call before a pass over the particles; the accessors then cost no search.
   void bindProperties();

@@ -1,6 +1,7 @@
 /* What a scene needs, chosen from the scene itself, and the checks before a coupled run.
 
-     auxiliary points  on for particles with d_p / d_cell above `apThreshold` (per particle)
+     auxiliary points  on for particles with d_p / d_cell above `apThreshold` (per particle),
+                       or off when asked (point sampling at the centre, as interception theory)
      momentum feedback on when the particle volume fraction of the domain exceeds
                        `feedbackLoading` (dilute scenes: one-way coupling), or when forced
      deposit field     on when the fluid has a Darcy model (a plugging scene)
@@ -34,6 +35,7 @@ struct PlanSettings
   double apThreshold = 1.0;       // d_p / d_cell above which a particle gets auxiliary points
   double feedbackLoading = 1e-3;  // particle volume fraction above which momentum feedback is on
   int feedback = -1;              // -1 auto, 0 off, 1 on
+  int auxiliary = -1;             // -1 auto, 0 off (1: auto as well: the points go to large particles only)
   double maxCfl = 0.5;
 };
 
@@ -57,14 +59,16 @@ inline CouplingPlan planCoupling(const SceneFigures &s, const PlanSettings &p)
         << p.maxCfl << "); lower couplingInterval or the DEM time step";
     throw std::invalid_argument(msg.str());
   }
-  plan.auxiliaryPoints = plan.sizeRatio > p.apThreshold;
+  plan.auxiliaryPoints = p.auxiliary != 0 && plan.sizeRatio > p.apThreshold;
   plan.momentumFeedback = p.feedback == 1 || (p.feedback == -1 && plan.loading > p.feedbackLoading);
   plan.deposit = s.darcyModel;
   std::ostringstream log;
   log << "coupling plan: particle CFL " << plan.cfl << ", tau/interval " << plan.tauOverInterval
       << " (exact drag: any value is stable), d_p/d_cell " << plan.sizeRatio << "\n"
-      << "  auxiliary points " << (plan.auxiliaryPoints ? "on" : "off") << ": largest d_p/d_cell "
-      << plan.sizeRatio << (plan.auxiliaryPoints ? " > " : " <= ") << p.apThreshold << "\n"
+      << "  auxiliary points " << (plan.auxiliaryPoints ? "on" : "off") << ": "
+      << (p.auxiliary == 0 ? std::string("set off in couplingProperties")
+                           : "largest d_p/d_cell " + std::to_string(plan.sizeRatio) +
+                                 (plan.auxiliaryPoints ? " > " : " <= ") + std::to_string(p.apThreshold)) << "\n"
       << "  momentum feedback " << (plan.momentumFeedback ? "on" : "off") << ": "
       << (p.feedback == -1 ? "particle volume fraction " + std::to_string(plan.loading) +
                                  (plan.momentumFeedback ? " > " : " <= ") + std::to_string(p.feedbackLoading)

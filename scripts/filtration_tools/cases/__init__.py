@@ -5,8 +5,10 @@ from .channel_fibre import CASE as CHANNEL_FIBRE
 from .channel_particles import CASE as CHANNEL_PARTICLES
 from .darcy_block import CASE as DARCY_BLOCK
 from .fibre_cell import CASE as FIBRE_CELL
+from .single_fibre import CASE as SINGLE_FIBRE
 
-CASES = {c.name: c for c in (CHANNEL, CHANNEL_FIBRE, CHANNEL_PARTICLES, DARCY_BLOCK, FIBRE_CELL)}
+CASES = {c.name: c for c in (CHANNEL, CHANNEL_FIBRE, CHANNEL_PARTICLES, DARCY_BLOCK, FIBRE_CELL,
+                                     SINGLE_FIBRE)}
 
 
 def get(name):

@@ -42,13 +42,14 @@ class RunFailed(Exception):
     """A solver run that stopped with an error; the message carries the solver's own words."""
 
 
-def run_dem(deck, variables, report, out_dir, launch):
-    """Run liggghts_input/in.<deck> through the DEM driver; return the reported deck variables."""
+def run_dem(deck, variables, report, out_dir, launch, extra=()):
+    """Run liggghts_input/in.<deck> (or the deck file `deck`, a Path) through the DEM driver with
+    the driver options `extra`; return the reported deck variables."""
     import json
 
-    deck_path = DECKS / f"in.{deck}"
+    deck_path = deck if isinstance(deck, os.PathLike) else DECKS / f"in.{deck}"
     report_file = os.path.join(out_dir, "dem_report.json")
-    cmd = launch.mpi_prefix() + [str(DEM_DRIVER), "-in", str(deck_path),
+    cmd = launch.mpi_prefix() + [str(DEM_DRIVER), "-in", str(deck_path), *extra,
                                  "-log", os.path.join(out_dir, "log.liggghts"),
                                  "-report", ",".join(report), "-results", report_file]
     for key, value in variables.items():

@@ -13,7 +13,7 @@ from pathlib import Path
 from ..params import Param, positive
 from . import channel
 from .base import Case, RunFailed
-from .foam import read_pressure_drop, run_solver
+from .foam import read_pressure_drop, run_solver, set_parameters
 
 PARAMETERS = channel.PARAMETERS + [
     positive("particle_diameter", 1.0e-5, "m", "particle diameter"),
@@ -68,13 +68,10 @@ def execute(e, out_dir, launch):
         + f"dump parts all custom {total_steps} {case / 'particles.dump'} id y vx vy vz\n")
     (case / "constant" / "couplingProperties").write_text(COUPLING.format(deck=deck, steps=e["dem_steps"], interpolation=e["interpolation"],
                                                                         feedback=e["momentum_feedback"]))
-    params = (case / "parameters").read_text()
     t0 = read_pressure_drop(case)[-1][0]
     dt = e["coupling_interval"]
-    for key, value in {"startFrom": "latestTime", "deltaT": repr(dt), "endTime": repr(t0 + dt * e["intervals"]),
-                       "steadyTolerance": "0", "writeInterval": str(e["intervals"])}.items():
-        params = re.sub(rf"^{key}\s+[^;]*;", f"{key:24s} {value};", params, flags=re.M)
-    (case / "parameters").write_text(params)
+    set_parameters(case, {"startFrom": "latestTime", "deltaT": dt, "endTime": t0 + dt * e["intervals"],
+                          "steadyTolerance": 0, "writeInterval": e["intervals"]})
     run_solver(case, launch, log="filtrationFoam.coupled")          # phase 2: coupled
     log = (case / "log.filtrationFoam.coupled").read_text()
     plan = [l.strip() for l in log.splitlines() if l.strip().startswith(("coupling plan", "auxiliary", "momentum", "deposit field"))]

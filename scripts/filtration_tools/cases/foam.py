@@ -29,17 +29,31 @@ def foam_value(value):
 
 
 def prepare_case(scene, out_dir, parameters):
-    """Copy the scene's case into out_dir/case and write its parameters file."""
+    """Copy the scene's case into out_dir/case and write its parameters file. `scene` may be a
+    list of scene folders overlaid in order (a scene building on another's mesh and fields)."""
     case = Path(out_dir) / "case"
     if case.exists():
         shutil.rmtree(case)
     shutil.copytree(CASES / "common", case)
-    shutil.copytree(CASES / scene, case, dirs_exist_ok=True)
+    for name in [scene] if isinstance(scene, str) else scene:
+        shutil.copytree(CASES / name, case, dirs_exist_ok=True)
     lines = [f"{k:24s} {foam_value(v)};" for k, v in parameters.items()]
     (case / "parameters").write_text(
         "// written by scripts/filtration from the run's effective parameters (SI units)\n"
         + "\n".join(lines) + "\n")
     return case
+
+
+def set_parameters(case, updates):
+    """Change entries of the case's parameters file (between the phases of a scene)."""
+    path = Path(case) / "parameters"
+    text = path.read_text()
+    for key, value in updates.items():
+        line = f"{key:24s} {foam_value(value)};"
+        text, n = re.subn(rf"^{key}\s+[^;]*;", line, text, flags=re.M)
+        if n == 0:
+            text += line + "\n"
+    path.write_text(text)
 
 
 def run_app(case, app, launch=None, args=(), log=None):
@@ -100,6 +114,46 @@ def read_internal_field(case, name, time=None):
     m = re.search(r"internalField\s+nonuniform\s+List<(scalar|vector)>\s*(\d+)\s*\(", text)
     if not m:
         raise RunFailed(f"{path}: no nonuniform ASCII internalField")
+    return _read_list(path, text, m)
+
+
+def read_patch_field(case, name, patch, time=None):
+    """Values of an ASCII field on one boundary patch (a list of floats or of (x, y, z) tuples)."""
+    time = time or latest_time(case)
+    path = Path(case) / time / name
+    text = path.read_text()
+    block = re.search(rf"\n\s*{patch}\s*\{{", text[text.find("boundaryField"):])
+    if not block:
+        raise RunFailed(f"{path}: no patch '{patch}' in boundaryField")
+    start = text.find("boundaryField") + block.end()
+    m = re.compile(r"value\s+nonuniform\s+List<(scalar|vector)>\s*(\d+)\s*\(").search(text, start)
+    if not m or "}" in text[start:m.start()]:
+        raise RunFailed(f"{path}: patch '{patch}' has no nonuniform ASCII value")
+    return _read_list(path, text, m)
+
+
+def read_patch_faces(case, patch):
+    """The faces of a boundary patch as lists of their points (x, y, z), in patch order (ASCII
+    constant/polyMesh), e.g. to weight a release by a patch field's face values."""
+    mesh = Path(case) / "constant" / "polyMesh"
+    boundary = (mesh / "boundary").read_text()
+    m = re.search(rf"\n\s*{patch}\s*\{{([^}}]*)\}}", boundary)
+    if not m:
+        raise RunFailed(f"{mesh / 'boundary'}: no patch '{patch}'")
+    n = int(re.search(r"nFaces\s+(\d+);", m.group(1)).group(1))
+    start = int(re.search(r"startFace\s+(\d+);", m.group(1)).group(1))
+    def body(name):                                  # the file after its FoamFile header
+        text = (mesh / name).read_text()
+        return text[text.find("}", text.find("FoamFile")) + 1:]
+
+    points = [tuple(float(c) for c in v.groups()) for v in VECTOR.finditer(body("points"))]
+    faces = re.findall(r"\d+\(([\d\s]+)\)", body("faces"))
+    if len(faces) < start + n:
+        raise RunFailed(f"{mesh / 'faces'}: fewer faces than patch '{patch}' needs (ASCII mesh expected)")
+    return [[points[int(i)] for i in f.split()] for f in faces[start:start + n]]
+
+
+def _read_list(path, text, m):
     n, start = int(m.group(2)), m.end()
     if m.group(1) == "scalar":
         values = [float(v) for v in text[start:].split(None, n)[:n]]

@@ -60,12 +60,28 @@ Foam::couplingHook::couplingHook
                 << exit(FatalIOError);
         }
     }
-    const word feedback(dict.getOrDefault<word>("momentumFeedback", "auto"));
-    if (feedback != "auto" && feedback != "on" && feedback != "off")
+    const word flow(dict.getOrDefault<word>("flow", "solved"));
+    if (flow != "solved" && flow != "frozen")
     {
-        FatalIOErrorInFunction(dict) << "momentumFeedback '" << feedback << "' unknown; valid: auto, on, off"
-            << exit(FatalIOError);
+        FatalIOErrorInFunction(dict) << "flow '" << flow << "' unknown; valid: solved, frozen" << exit(FatalIOError);
     }
+    frozenFlow_ = flow == "frozen";
+    stopWhenSettled_ = dict.getOrDefault<bool>("stopWhenSettled", false);
+    settings.releaseAtFluidVelocity = dict.getOrDefault<word>("releaseVelocity", "deck") == "fluid";
+    report_ = dict.getOrDefault<wordList>("report", wordList());
+    if (!report_.empty()) results_ = dict.get<fileName>("results").expand();
+    // auto | on | off switches of the coupling plan
+    auto autoOnOff = [&dict](const word& key)
+    {
+        const word value(dict.getOrDefault<word>(key, "auto"));
+        if (value != "auto" && value != "on" && value != "off")
+        {
+            FatalIOErrorInFunction(dict) << key << " '" << value << "' unknown; valid: auto, on, off"
+                << exit(FatalIOError);
+        }
+        return value == "auto" ? -1 : value == "on" ? 1 : 0;
+    };
+    const int feedback = autoOnOff("momentumFeedback"), auxiliary = autoOnOff("auxiliaryPoints");
 
     int ready = 0;
     MPI_Initialized(&ready);
@@ -106,7 +122,8 @@ Foam::couplingHook::couplingHook
     scene.couplingInterval = interval;
     scene.darcyModel = darcy.active();
     Filtration::PlanSettings plan;
-    plan.feedback = feedback == "auto" ? -1 : feedback == "on" ? 1 : 0;
+    plan.feedback = feedback;
+    plan.auxiliary = auxiliary;
     Filtration::CouplingPlan chosen;
     try
     {
@@ -117,6 +134,11 @@ Foam::couplingHook::couplingHook
         FatalIOErrorInFunction(dict) << e.what() << exit(FatalIOError);
     }
     Info<< chosen.log.c_str() << endl;
+    if (frozenFlow_ && chosen.momentumFeedback)
+    {
+        FatalIOErrorInFunction(dict) << "flow frozen needs one-way coupling: momentum feedback is on ("
+            << chosen.log.c_str() << "); set momentumFeedback off or flow solved" << exit(FatalIOError);
+    }
     settings.momentumFeedback = chosen.momentumFeedback;
     settings.apThreshold = chosen.auxiliaryPoints ? plan.apThreshold : GREAT;
 
@@ -141,6 +163,11 @@ Foam::couplingHook::~couplingHook()
             << " s, " << 1e9*couplingSeconds_/max(particleCouplings_, 1.0) << " ns per particle per coupling"
             << endl;
     }
+    if (dem_ && !report_.empty())
+    {
+        std::vector<std::string> names(report_.begin(), report_.end());
+        dem_->writeVariables(names, results_, {{"removed_outside", double(coupler_->removedOutside())}});
+    }
     coupler_.reset();
     dem_.reset();
     if (initialisedMpi_) MPI_Finalize();
@@ -161,6 +188,7 @@ void Foam::couplingHook::beforeFluidStep()
     couplingSeconds_ += std::chrono::duration<double>((t1 - t0) + (t3 - t2)).count();
     demSeconds_ += std::chrono::duration<double>(t2 - t1).count();
     particleCouplings_ += returnReduce(scalar(dem_->nLocal()), sumOp<scalar>());
+    settled_ = stopWhenSettled_ && dem_->countMoving() == 0;
     Info<< "coupling: " << returnReduce(label(dem_->nLocal()), sumOp<label>()) << " particles, "
         << coupler_->removedOutside() << " removed outside the mesh so far" << endl;
 }

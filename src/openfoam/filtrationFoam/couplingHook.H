@@ -14,7 +14,15 @@ Description
         demStepsPerFluidStep  10;           // deltaT must equal this times the deck's timestep
         dragLaw               stokes;       // coupling/core/drag_laws.h
         momentumFeedback      auto;         // auto | on | off
+        auxiliaryPoints       auto;         // auto (large particles) | off
         deposit               paper;        // paper | continuous | none
+        interpolation         cellGradient; // cellGradient | cellPoint (foamFluidField.H)
+        // optional
+        flow                  solved;       // solved | frozen (one-way through a steady flow)
+        releaseVelocity       deck;         // deck | fluid: new particles start at the fluid velocity
+        stopWhenSettled       false;        // end once every particle is captured or gone
+        report                (captured);   // deck variables written at the end, with
+        results               "dem.json";   //   removed_outside, as one JSON object
     }
     \endverbatim
 
@@ -51,6 +59,9 @@ private:
     std::unique_ptr<Filtration::DemHost> dem_;
     std::unique_ptr<Filtration::Coupler> coupler_;
     double couplingSeconds_ = 0, demSeconds_ = 0, particleCouplings_ = 0;   // timing
+    bool frozenFlow_ = false, stopWhenSettled_ = false, settled_ = false;
+    wordList report_;
+    fileName results_;
 
 public:
     couplingHook
@@ -66,6 +77,11 @@ public:
 
     //- Exchange with the particles and advance them over one coupling interval
     void beforeFluidStep();
+
+    //- flow frozen: one-way coupling through a steady flow, which is not solved again
+    bool frozenFlow() const { return frozenFlow_; }
+    //- stopWhenSettled and no particle left moving after the last interval
+    bool settled() const { return settled_; }
 };
 
 }

@@ -55,8 +55,15 @@ int main(int argc, char *argv[])
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
         coupling.beforeFluidStep();
+        if (coupling.settled())
+        {
+            Info<< "Every particle is captured or gone: end" << nl;
+            runTime.writeAndEnd();
+            break;
+        }
 
-        while (pimple.loop())
+        // one-way coupling through a steady flow: the flow is not solved again (frozen)
+        while (!coupling.frozenFlow() && pimple.loop())
         {
             #include "UEqn.H"
 

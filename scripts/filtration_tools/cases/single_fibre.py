@@ -1,0 +1,219 @@
+"""singleFibre: capture of particles by one fibre, the README's main job.
+
+One fibre (axis z) in the flow, particles released upstream in proportion to the local flux,
+starting with the local fluid velocity, captured on touch (immobilised) or passing. Two flows
+through the same coupling layer (coupling/coupler), chosen by `flow`:
+
+  solved    the periodic square-array cell of fibreCell solved by filtrationFoam (phase 1), then
+            the particles tracked through the frozen steady flow (phase 2, one-way coupling);
+            released on the upstream cell face, weighted by the solved face fluxes.
+  kuwabara  the analytic Kuwabara cell flow (coupling/core/kuwabara_field.h, driven by
+            filtration-dem): released on the cell boundary r = b upstream, where the flux is
+            uniform in y; leaving r > b is escaping.
+
+Single-fibre efficiency (DESIGN 5): captured over the number that would cross the fibre's
+projected width d_f without the fibre, for a concentration uniform far upstream:
+    E = (captured / released) * (flux through the release band) / (U d_f).
+Releases are stratified by default (the k-th particle at flux quantile (k + 1/2)/n of the band),
+so the captured count is exact to one particle at each edge of the captured band; `random`
+draws flux-weighted positions instead. The band is |y - y_f| < release_halfwidth (a + r_p):
+no particle outside a + r_p of the axis can reach the fibre in this creeping flow unless it
+drifts across streamlines by inertia; the run fails if one of the outermost released particles
+is captured (band too narrow).
+"""
+import bisect
+import json
+import math
+import random
+
+from .. import references
+from ..meshing.fibre_cell import block_mesh_dict
+from ..params import Param, UsageError, positive
+from . import fibre_cell
+from .base import Case, RunFailed, run_dem
+from .channel_fibre import next_prime
+from .flow_common import FLUID, SOLVER
+from .foam import (latest_time, prepare_case, read_patch_faces, read_patch_field, read_pressure_drop, run_app,
+                   run_solver, set_parameters)
+
+PARAMETERS = [
+    Param("flow", "solved", "", "fluid: the porous solver's square cell or the analytic Kuwabara cell",
+          choices=("solved", "kuwabara")),
+    Param("alpha", 0.05, "1", "fibre solid fraction", lo=0.0, hi=0.6, lo_open=True),
+    positive("fibre_diameter", 2.0e-5, "m", "fibre diameter d_f"),
+    Param("R", 0.1, "1", "interception parameter d_p/d_f (unless particle_diameter is set)", lo=0.0),
+    Param("particle_diameter", 0.0, "m", "particle diameter d_p; 0: R d_f", lo=0.0),
+    Param("Stk", -1.0, "1", "Stokes number rho_p d_p^2 U/(18 mu d_f); -1: from rho_p", lo=-1.0),
+    positive("rho_p", 2500.0, "kg/m^3", "particle density (unless Stk is set)"),
+    positive("U", 1.0e-3, "m/s", "face velocity"),
+    *FLUID,
+    Param("n_particles", 2000, "1", "particles released", lo=1),
+    Param("release", "stratified", "", "release positions", choices=("stratified", "random")),
+    positive("release_halfwidth", 1.25, "1", "release band half-width in (a + r_p), at most the cell"),
+    Param("seed", 1, "1", "random release (and z positions)", lo=0),
+    Param("resolution", 16, "1", "flow=solved: cells along each quarter of the fibre and radially", lo=4),
+    positive("steps_per_radius", 50.0, "1", "DEM steps per fibre-radius transit time a/U"),
+    Param("coupling_interval", 1, "1", "DEM steps per coupling (fluid sample) interval", lo=1),
+    Param("interpolation", "cellGradient", "", "flow=solved: fluid velocity at the particles",
+          choices=("cellGradient", "cellPoint")),
+    positive("max_transits", 60.0, "1", "longest run, in cell transit times s/U (stagnant particles)"),
+    *SOLVER,
+]
+
+REPORT = ["injected", "captured", "escaped_outlet", "through_inlet", "moving", "edge_captured"]
+TINY_STK = 1e-9          # Stk = 0 asked: tau that small follows the flow exactly (exact drag)
+POINT_R = 1e-6           # R = 0 asked: point particles, radius 1e-6 a
+
+
+def derive(v):
+    e = dict(v)
+    d_f = v["fibre_diameter"]
+    d_p = v["particle_diameter"] or max(v["R"], POINT_R) * d_f
+    e["particle_diameter"], e["R"] = d_p, d_p / d_f
+    if v["Stk"] >= 0:
+        e["rho_p"] = max(v["Stk"], TINY_STK) * 18 * v["mu"] * d_f / (d_p * d_p * v["U"])
+    e["Stk"] = references.stokes_number(e["rho_p"], d_p, v["U"], v["mu"], d_f)
+    a, r_p = 0.5 * d_f, 0.5 * d_p
+    e["cell_side"] = references.square_array_cell_side(v["alpha"], d_f)
+    e["kuwabara_radius"] = a / math.sqrt(v["alpha"])
+    e["relaxation_time"] = e["rho_p"] * d_p * d_p / (18 * v["mu"])
+    e["dem_dt"] = a / v["U"] / v["steps_per_radius"]
+    e["reynolds_number"] = v["rho_f"] * v["U"] * d_f / v["mu"]
+    span = 0.5 * e["cell_side"] if v["flow"] == "solved" else e["kuwabara_radius"]
+    if a + 2 * r_p >= span:
+        raise UsageError(f"particle_diameter {d_p:g} m does not fit between the fibre and the cell boundary")
+    e["release_band"] = min(span, v["release_halfwidth"] * (a + r_p))
+    if e["reynolds_number"] > 0.1:
+        raise UsageError(f"U, mu, rho_f: fibre Reynolds number {e['reynolds_number']:.3g} > 0.1; the scene "
+                         "(Stokes drag, creeping flow references) is for creeping flow")
+    return e
+
+
+def release_offsets(e, flux_cdf):
+    """Offsets y - y_f of the released particles, sorted, by flux (flux_cdf: fraction -> y)."""
+    n = e["n_particles"]
+    if e["release"] == "stratified":
+        return [flux_cdf((k + 0.5) / n) for k in range(n)]
+    rng = random.Random(e["seed"])
+    return sorted(flux_cdf(rng.random()) for _ in range(n))
+
+
+def kuwabara_release(e):
+    """On r = b upstream the normal flux is U cos(theta) b dtheta = U dy: uniform in y."""
+    w, b = e["release_band"], e["kuwabara_radius"]
+    ys = release_offsets(e, lambda q: -w + 2 * w * q)
+    points = [(-math.sqrt(max(b * b - y * y, 0.0)) * (1 - 1e-9), y) for y in ys]
+    return points, 2 * w * e["U"]
+
+
+def solved_release(case, e):
+    """On the upstream (left) cell face, weighted by the solved face fluxes within the band."""
+    s, w = e["cell_side"], e["release_band"]
+    fluxes = read_patch_field(case, "phi", "left")
+    spans = [(min(p[1] for p in f), max(p[1] for p in f)) for f in read_patch_faces(case, "left")]
+    depth = e["fibre_diameter"] / 4
+    lines = []                                   # (y_lo, y_hi, flux per unit depth) within the band
+    for (lo, hi), phi in sorted(zip(spans, fluxes)):
+        a, b = max(lo, -w), min(hi, w)
+        if b > a:
+            lines.append((a, b, abs(phi) / depth * (b - a) / (hi - lo)))
+    total = sum(f for _, _, f in lines)
+    cumulative = [0.0]
+    for _, _, f in lines:
+        cumulative.append(cumulative[-1] + f / total)
+
+    def cdf_inverse(q):
+        k = min(bisect.bisect_right(cumulative, q) - 1, len(lines) - 1)
+        lo, hi, f = lines[k]
+        return lo + (hi - lo) * (q - cumulative[k]) / (cumulative[k + 1] - cumulative[k])
+
+    x0 = -0.5 * s * (1 - 1e-6)
+    return [(x0, y) for y in release_offsets(e, cdf_inverse)], total
+
+
+def write_deck(path, e, points, box, boundary):
+    """The deck: launcher variables, the particles (create_atoms, in release order), in.singleFibre."""
+    from ..paths import DECKS
+    depth = e["fibre_diameter"] / 4
+    rng = random.Random(next_prime(10007 + e["seed"]))
+    atoms = path.parent / "particles.lmp"
+    atoms.write_text("".join(f"create_atoms 1 single {x!r} {y!r} {rng.uniform(0.05, 0.95) * depth!r} units box\n"
+                             for x, y in points))
+    n_edge = max(1, len(points) // 100)                  # the outermost 1 % on each side
+    edge = list(range(1, n_edge + 1)) + list(range(len(points) - n_edge + 1, len(points) + 1))
+    variables = {"xlo": box[0], "xhi": box[1], "ylo": box[2], "yhi": box[3], "depth": depth,
+                 "bx": boundary[0], "by": boundary[1], "a": 0.5 * e["fibre_diameter"], "xf": 0.0, "yf": 0.0,
+                 "r_p": 0.5 * e["particle_diameter"], "rho_p": e["rho_p"], "mu": e["mu"], "rho_f": e["rho_f"],
+                 "dt": e["dem_dt"], "particles": str(atoms), "edge": " ".join(map(str, edge))}
+    head = "".join(f'variable {k} string "{v}"\n' if isinstance(v, str) else f"variable {k} equal {v!r}\n"
+                   for k, v in variables.items())
+    path.write_text(head + (DECKS / "in.singleFibre").read_text())
+    return path
+
+
+def run_kuwabara(e, out_dir, launch):
+    b = e["kuwabara_radius"]
+    points, band_flux = kuwabara_release(e)
+    deck = write_deck(out_dir / "in.singleFibre", e, points, (-1.05 * b, 1.05 * b, -1.05 * b, 1.05 * b), "ff")
+    intervals = math.ceil(e["max_transits"] * 2 * b / e["U"] / (e["dem_dt"] * e["coupling_interval"]))
+    coupling = {"kuwabara_alpha": e["alpha"], "kuwabara_radius": 0.5 * e["fibre_diameter"],
+                "kuwabara_U": e["U"], "kuwabara_xc": 0.0, "kuwabara_yc": 0.0,
+                "coupling_intervals": intervals, "coupling_steps": e["coupling_interval"]}
+    with open(deck, "a") as f:
+        f.write("".join(f"variable {k} equal {v!r}\n" for k, v in coupling.items()))
+    counts = run_dem(deck, {}, REPORT, str(out_dir), launch, extra=["-fluid", "kuwabara"])
+    counts["escaped"] = counts.pop("removed_outside") + counts["escaped_outlet"]
+    return counts, band_flux, {}
+
+
+def run_solved(e, out_dir, launch):
+    cell = fibre_cell.mesh(e)
+    parameters = {**fibre_cell.solver_parameters(e, cell.side, fibre_cell.NON_ORTHOGONAL), "U": e["U"],
+                  "np": launch.np, "decomposition": (launch.np, 1, 1), "coupling": "none",
+                  "deck": '"none"', "demStepsPerFluidStep": e["coupling_interval"],
+                  "interpolation": e["interpolation"]}
+    case = prepare_case(["fibreCell", "singleFibre"], out_dir, parameters)
+    (case / "system" / "blockMeshDict").write_text(block_mesh_dict(cell))
+    run_app(case, "blockMesh")
+    run_solver(case, launch)                                         # phase 1: the clean flow
+    flow = read_pressure_drop(case)
+    points, band_flux = solved_release(case, e)
+    h = 0.5 * cell.side
+    deck = write_deck(case / "in.singleFibre", e, points, (-h, h, -h, h), "fp")
+    interval = e["dem_dt"] * e["coupling_interval"]
+    t0 = float(latest_time(case))
+    set_parameters(case, {"coupling": "liggghts", "deck": f'"{deck}"', "startFrom": "latestTime",
+                          "deltaT": interval, "endTime": t0 + e["max_transits"] * cell.side / e["U"],
+                          "steadyTolerance": 0, "writeInterval": 10**9})
+    run_solver(case, launch, log="filtrationFoam.coupled")          # phase 2: the particles
+    results = case / "dem.json"
+    if not results.exists():
+        raise RunFailed(f"no {results}: the coupled run wrote no particle counts")
+    counts = json.loads(results.read_text())
+    counts["escaped"] = counts["escaped_outlet"] + counts.pop("removed_outside")
+    dp_ref = references.kuwabara_pressure_drop(e["alpha"], e["mu"], e["U"], cell.side, e["fibre_diameter"])
+    return counts, band_flux, {"pressure_drop_pa": flow[-1][1], "reference_pressure_drop_pa": dp_ref}
+
+
+def execute(e, out_dir, launch):
+    from pathlib import Path
+    out_dir = Path(out_dir)
+    counts, band_flux, extra = (run_kuwabara if e["flow"] == "kuwabara" else run_solved)(e, out_dir, launch)
+    injected, captured = int(counts["injected"]), int(counts["captured"])
+    if counts["moving"] > 0:
+        raise RunFailed(f"{int(counts['moving'])} particles still moving after max_transits {e['max_transits']}:"
+                        " raise max_transits")
+    if counts["edge_captured"] > 0 and e["release_band"] < 0.999 * (e["kuwabara_radius"] if e["flow"] ==
+                                                                     "kuwabara" else 0.5 * e["cell_side"]):
+        raise RunFailed("particles at the edge of the release band were captured: raise release_halfwidth")
+    weight = band_flux / (e["U"] * e["fibre_diameter"])          # efficiency per released particle
+    fraction = captured / injected
+    return {**extra, "injected": injected, "captured": captured, "escaped": int(counts["escaped"]),
+            "through_inlet": int(counts["through_inlet"]),
+            "efficiency": fraction * weight,
+            "efficiency_stderr": references.binomial_stderr(fraction, injected) * weight,
+            "interception_reference": references.interception_efficiency(e["alpha"], e["R"])}
+
+
+CASE = Case("singleFibre", "capture by one fibre: solved square cell or analytic Kuwabara cell (coupled)",
+            PARAMETERS, derive, execute)
