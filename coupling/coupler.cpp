@@ -164,7 +164,10 @@ void Coupler::exchange()
 
 void Coupler::advance()
 {
-  dem_.run(settings_.demStepsPerInterval);
+  // LIGGGHTS refuses to set up a run without particles ("atom types must start from 1")
+  long n = dem_.nLocal(), total = 0;
+  MPI_Allreduce(&n, &total, 1, MPI_LONG, MPI_SUM, comm_);
+  if (total > 0) dem_.run(settings_.demStepsPerInterval);
 }
 
 void Coupler::feedback()

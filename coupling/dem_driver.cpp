@@ -10,8 +10,8 @@
      the equal-style variables mu, rho_f, kuwabara_alpha, kuwabara_radius, kuwabara_U,
      kuwabara_xc, kuwabara_yc, coupling_intervals, coupling_steps; the cell spans the DEM box
      along z. Particles leaving the cell (r > b) are removed and reported as removed_outside.
-     The run ends early once every particle is captured or gone. Progress lines "progress I/N"
-     go to stdout.
+     The run ends once every particle is captured or gone (or after the intervals); progress
+     lines "progress K/N settled" go to stdout.
    After the run, each named equal-style variable is evaluated and written to FILE as a JSON
    object {"NAME": value, ...} (rank 0). All other options go to LIGGGHTS unchanged.
 */
@@ -60,12 +60,14 @@ long coupleToKuwabara(Filtration::DemHost &host, int rank)
   settings.releaseAtFluidVelocity = true;
   const long intervals = static_cast<long>(host.variable("coupling_intervals"));
   Coupler coupler(host, fluid, settings);
+  const long released = host.countMoving();
   for (long k = 0; k < intervals; ++k) {
     coupler.exchange();
     coupler.advance();
     coupler.feedback();
-    if (rank == 0 && (k + 1) % std::max(1L, intervals / 100) == 0) std::printf("progress %ld/%ld\n", k + 1, intervals);
-    if (host.countMoving() == 0) break;                 // every particle captured or gone
+    const long moving = host.countMoving();
+    if (rank == 0 && (k + 1) % 20 == 0) std::printf("progress %ld/%ld settled\n", released - moving, released);
+    if (moving == 0) break;                             // every particle captured or gone
   }
   return coupler.removedOutside();
 }

@@ -72,16 +72,17 @@ void FixFiltrationDrag::post_create()
 {
   if (!coupled) return;
   // per-particle coupling data; property/atom values migrate with their particles between ranks
-  auto vectorProperty = [&](const char *name, int n) {
+  auto vectorProperty = [&](const char *name, int n, const char *initial) {
     FixPropertyAtom *p = static_cast<FixPropertyAtom *>(modify->find_fix_property(name, "property/atom", "vector", n, 0, style, false));
     if (p) return p;
-    const char *fixarg[] = {name, "all", "property/atom", name, "vector", "yes", "no", "no", "0", "0", "0"};
+    const char *fixarg[] = {name, "all", "property/atom", name, "vector", "yes", "no", "no", initial, initial, initial};
     return modify->add_fix_property_atom(8 + n, const_cast<char **>(fixarg), style);
   };
-  fluidVelocity = vectorProperty(FLUID_VELOCITY, 3);
-  dragImpulse = vectorProperty(DRAG_IMPULSE, 3);
-  fluidForce = vectorProperty(FLUID_FORCE, 3);
-  vectorProperty("filtrationCouplingCell", 2);     // [owner rank, cell] of the last sample
+  fluidVelocity = vectorProperty(FLUID_VELOCITY, 3, "0");
+  dragImpulse = vectorProperty(DRAG_IMPULSE, 3, "0");
+  fluidForce = vectorProperty(FLUID_FORCE, 3, "0");
+  // [owner rank, cell] of the last sample; -1: never sampled (a particle new to the coupling)
+  vectorProperty("filtrationCouplingCell", 2, "-1");
 }
 
 int FixFiltrationDrag::setmask()

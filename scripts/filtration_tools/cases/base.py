@@ -7,6 +7,7 @@ from typing import Callable, Dict, List
 
 from ..params import Param, UsageError
 from ..paths import DECKS, DEM_DRIVER
+from ..progress import dem_progress, run_streamed
 
 
 @dataclass(frozen=True)
@@ -54,11 +55,11 @@ def run_dem(deck, variables, report, out_dir, launch, extra=()):
                                  "-report", ",".join(report), "-results", report_file]
     for key, value in variables.items():
         cmd += ["-var", key, repr(value) if isinstance(value, float) else str(value)]
-    with open(os.path.join(out_dir, "stdout.log"), "w") as log:
-        res = subprocess.run(cmd, cwd=out_dir, stdout=log, stderr=subprocess.STDOUT)
-    if res.returncode != 0 or not os.path.exists(report_file):
+    returncode = run_streamed(cmd, os.path.join(out_dir, "stdout.log"), f"LIGGGHTS {os.path.basename(out_dir)}",
+                              dem_progress, cwd=out_dir)
+    if returncode != 0 or not os.path.exists(report_file):
         with open(os.path.join(out_dir, "stdout.log")) as f:
             errors = [l.rstrip() for l in f if "ERROR" in l] or ["(no ERROR line; see stdout.log)"]
-        raise RunFailed(f"LIGGGHTS stopped (exit {res.returncode}): " + " | ".join(errors[:3]))
+        raise RunFailed(f"LIGGGHTS stopped (exit {returncode}): " + " | ".join(errors[:3]))
     with open(report_file) as f:
         return json.load(f)

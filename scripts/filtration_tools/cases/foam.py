@@ -11,6 +11,7 @@ import subprocess
 from pathlib import Path
 
 from ..paths import CASES, FOAM_USER
+from ..progress import foam_time_progress, run_streamed
 from .base import RunFailed
 
 # run-time environment of the packaged OpenFOAM (DESIGN 3.7)
@@ -44,6 +45,12 @@ def prepare_case(scene, out_dir, parameters):
     return case
 
 
+def read_parameters(case):
+    """The case's parameters file as {key: text}."""
+    text = (Path(case) / "parameters").read_text()
+    return {m.group(1): m.group(2).strip() for m in re.finditer(r"^(\w+)\s+([^;]*);", text, re.M)}
+
+
 def set_parameters(case, updates):
     """Change entries of the case's parameters file (between the phases of a scene)."""
     path = Path(case) / "parameters"
@@ -67,13 +74,18 @@ def run_app(case, app, launch=None, args=(), log=None):
             prefix += ["-x", key]
         cmd = prefix + cmd + ["-parallel"]
     log_path = Path(case) / f"log.{log or app}"
-    with open(log_path, "w") as f:
-        res = subprocess.run(cmd, stdout=f, stderr=subprocess.STDOUT, env=dict(os.environ, **FOAM_RUN_ENV))
-    if res.returncode != 0:
+    parse = None
+    if app == "filtrationFoam":
+        times = read_parameters(case)
+        start = float(latest_time(case)) if times.get("startFrom") == "latestTime" else 0.0
+        parse = foam_time_progress(start, float(times.get("endTime", 0)))
+    returncode = run_streamed(cmd, log_path, f"{app} {Path(case).parent.name}", parse,
+                              env=dict(os.environ, **FOAM_RUN_ENV))
+    if returncode != 0:
         text = log_path.read_text(errors="replace")
         fatal = text[text.find("FOAM FATAL"):] if "FOAM FATAL" in text else text[-1500:]
         message = " ".join(l.strip() for l in fatal.splitlines()[:12] if l.strip())
-        raise RunFailed(f"{app} failed (exit {res.returncode}, log {log_path}): {message}")
+        raise RunFailed(f"{app} failed (exit {returncode}, log {log_path}): {message}")
     return log_path
 
 
@@ -132,25 +144,31 @@ def read_patch_field(case, name, patch, time=None):
     return _read_list(path, text, m)
 
 
-def read_patch_faces(case, patch):
-    """The faces of a boundary patch as lists of their points (x, y, z), in patch order (ASCII
-    constant/polyMesh), e.g. to weight a release by a patch field's face values."""
+def read_faces(case):
+    """Every face of the ASCII mesh in constant/polyMesh as the list of its points (x, y, z)."""
     mesh = Path(case) / "constant" / "polyMesh"
-    boundary = (mesh / "boundary").read_text()
-    m = re.search(rf"\n\s*{patch}\s*\{{([^}}]*)\}}", boundary)
-    if not m:
-        raise RunFailed(f"{mesh / 'boundary'}: no patch '{patch}'")
-    n = int(re.search(r"nFaces\s+(\d+);", m.group(1)).group(1))
-    start = int(re.search(r"startFace\s+(\d+);", m.group(1)).group(1))
+
     def body(name):                                  # the file after its FoamFile header
         text = (mesh / name).read_text()
         return text[text.find("}", text.find("FoamFile")) + 1:]
 
     points = [tuple(float(c) for c in v.groups()) for v in VECTOR.finditer(body("points"))]
-    faces = re.findall(r"\d+\(([\d\s]+)\)", body("faces"))
+    return [[points[int(i)] for i in f.split()] for f in re.findall(r"\d+\(([\d\s]+)\)", body("faces"))]
+
+
+def read_patch_faces(case, patch):
+    """The faces of a boundary patch as lists of their points, in patch order (e.g. to weight a
+    release by a patch field's face values)."""
+    boundary_file = Path(case) / "constant" / "polyMesh" / "boundary"
+    m = re.search(rf"\n\s*{patch}\s*\{{([^}}]*)\}}", boundary_file.read_text())
+    if not m:
+        raise RunFailed(f"{boundary_file}: no patch '{patch}'")
+    n = int(re.search(r"nFaces\s+(\d+);", m.group(1)).group(1))
+    start = int(re.search(r"startFace\s+(\d+);", m.group(1)).group(1))
+    faces = read_faces(case)
     if len(faces) < start + n:
-        raise RunFailed(f"{mesh / 'faces'}: fewer faces than patch '{patch}' needs (ASCII mesh expected)")
-    return [[points[int(i)] for i in f.split()] for f in faces[start:start + n]]
+        raise RunFailed(f"{boundary_file.parent / 'faces'}: fewer faces than patch '{patch}' needs (ASCII mesh expected)")
+    return faces[start:start + n]
 
 
 def _read_list(path, text, m):

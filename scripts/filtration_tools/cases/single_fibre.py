@@ -27,21 +27,22 @@ import math
 import random
 
 from .. import references
-from ..meshing.fibre_cell import block_mesh_dict
+from ..meshing.fibre_cell import FibreCell, block_mesh_dict
 from ..params import Param, UsageError, positive
 from . import fibre_cell
 from .base import Case, RunFailed, run_dem
 from .channel_fibre import next_prime
 from .flow_common import FLUID, SOLVER
-from .foam import (latest_time, prepare_case, read_patch_faces, read_patch_field, read_pressure_drop, run_app,
-                   run_solver, set_parameters)
+from .foam import (latest_time, prepare_case, read_faces, read_internal_field, read_patch_faces, read_patch_field,
+                   read_pressure_drop, run_app, run_solver, set_parameters)
 
 PARAMETERS = [
     Param("flow", "solved", "", "fluid: the porous solver's square cell or the analytic Kuwabara cell",
           choices=("solved", "kuwabara")),
     Param("alpha", 0.05, "1", "fibre solid fraction", lo=0.0, hi=0.6, lo_open=True),
     positive("fibre_diameter", 2.0e-5, "m", "fibre diameter d_f"),
-    Param("R", 0.1, "1", "interception parameter d_p/d_f (unless particle_diameter is set)", lo=0.0),
+    Param("R", 0.1, "1", "interception parameter d_p/d_f (unless particle_diameter is set); 0: 0.01",
+          lo=0.0),
     Param("particle_diameter", 0.0, "m", "particle diameter d_p; 0: R d_f", lo=0.0),
     Param("Stk", -1.0, "1", "Stokes number rho_p d_p^2 U/(18 mu d_f); -1: from rho_p", lo=-1.0),
     positive("rho_p", 2500.0, "kg/m^3", "particle density (unless Stk is set)"),
@@ -52,17 +53,23 @@ PARAMETERS = [
     positive("release_halfwidth", 1.25, "1", "release band half-width in (a + r_p), at most the cell"),
     Param("seed", 1, "1", "random release (and z positions)", lo=0),
     Param("resolution", 16, "1", "flow=solved: cells along each quarter of the fibre and radially", lo=4),
-    positive("steps_per_radius", 50.0, "1", "DEM steps per fibre-radius transit time a/U"),
+    positive("wall_cell", 0.5, "1", "flow=solved: radial size of the cells on the fibre in particle radii "
+             "(at most the arc spacing): the capture distance r_p is resolved"),
+    positive("steps_per_radius", 50.0, "1", "DEM steps per fibre-radius transit time a/U (more when a step "
+             "would move a particle over half its radius)"),
     Param("coupling_interval", 1, "1", "DEM steps per coupling (fluid sample) interval", lo=1),
-    Param("interpolation", "cellGradient", "", "flow=solved: fluid velocity at the particles",
-          choices=("cellGradient", "cellPoint")),
+    Param("interpolation", "streamFunction", "", "flow=solved: fluid velocity at the particles",
+          choices=("streamFunction", "cellGradient", "cellPoint")),
     positive("max_transits", 60.0, "1", "longest run, in cell transit times s/U (stagnant particles)"),
     *SOLVER,
 ]
 
 REPORT = ["injected", "captured", "escaped_outlet", "through_inlet", "moving", "edge_captured"]
 TINY_STK = 1e-9          # Stk = 0 asked: tau that small follows the flow exactly (exact drag)
-POINT_R = 1e-6           # R = 0 asked: point particles, radius 1e-6 a
+# R = 0 asked: the smallest particle whose touch the DEM resolves in a reasonable number of steps
+# (a step moves it at most half its radius); its own interception E_R(0.01) is below 2e-4
+POINT_R = 0.01
+STEP_IN_RADII = 0.5      # DEM step: at most this many particle radii at twice the face velocity
 
 
 def derive(v):
@@ -77,7 +84,8 @@ def derive(v):
     e["cell_side"] = references.square_array_cell_side(v["alpha"], d_f)
     e["kuwabara_radius"] = a / math.sqrt(v["alpha"])
     e["relaxation_time"] = e["rho_p"] * d_p * d_p / (18 * v["mu"])
-    e["dem_dt"] = a / v["U"] / v["steps_per_radius"]
+    # contact is detected at the steps: a particle must not step over a touch of the fibre
+    e["dem_dt"] = min(a / v["U"] / v["steps_per_radius"], STEP_IN_RADII * r_p / (2 * v["U"]))
     e["reynolds_number"] = v["rho_f"] * v["U"] * d_f / v["mu"]
     span = 0.5 * e["cell_side"] if v["flow"] == "solved" else e["kuwabara_radius"]
     if a + 2 * r_p >= span:
@@ -131,6 +139,33 @@ def solved_release(case, e):
     return [(x0, y) for y in release_offsets(e, cdf_inverse)], total
 
 
+def square_cell_interception(case, e):
+    """Interception of the solved square cell itself: E = [psi(a + r_p) - psi(a)]/(U a) on the
+    radial mesh line x = 0 above the fibre, psi the stream function of the face fluxes with the
+    shapes the tracking uses (streamFunction2D.H: linear along cell edges, quadratic in the cell
+    on the wall). Creeping flow is fore-aft symmetric, so the limiting streamline comes closest
+    there. None when no mesh line runs along x = 0 (odd resolution)."""
+    s, depth = e["cell_side"], e["fibre_diameter"] / 4
+    a, y_touch = 0.5 * e["fibre_diameter"], 0.5 * (e["fibre_diameter"] + e["particle_diameter"])
+    fluxes = read_internal_field(case, "phi")
+    edges = []
+    for face, phi in zip(read_faces(case), fluxes):
+        if all(abs(p[0]) < 1e-9 * s for p in face) and min(p[1] for p in face) > 0:
+            # flux along +x through the edge: the face normal's x component (Newell) gives the sign
+            nx = sum((p[1] - q[1]) * (p[2] + q[2]) for p, q in zip(face, face[1:] + face[:1]))
+            edges.append((min(p[1] for p in face), max(p[1] for p in face), phi / depth * (1 if nx > 0 else -1)))
+    edges.sort()
+    if not edges or abs(edges[0][0] - a) > 1e-6 * a:
+        return None
+    psi = 0.0
+    for k, (lo, hi, flux) in enumerate(edges):
+        if y_touch <= hi:
+            t = (y_touch - lo) / (hi - lo)
+            return (psi + flux * (t * t if k == 0 else t)) / (e["U"] * a)
+        psi += flux
+    return None
+
+
 def write_deck(path, e, points, box, boundary):
     """The deck: launcher variables, the particles (create_atoms, in release order), in.singleFibre."""
     from ..paths import DECKS
@@ -166,8 +201,14 @@ def run_kuwabara(e, out_dir, launch):
     return counts, band_flux, {}
 
 
+def mesh(e):
+    arc = 0.5 * e["fibre_diameter"] * 0.5 * math.pi / e["resolution"]
+    return FibreCell(e["alpha"], e["fibre_diameter"], e["resolution"], e["resolution"],
+                     depth=e["fibre_diameter"] / 4, wall_cell=min(arc, e["wall_cell"] * 0.5 * e["particle_diameter"]))
+
+
 def run_solved(e, out_dir, launch):
-    cell = fibre_cell.mesh(e)
+    cell = mesh(e)
     parameters = {**fibre_cell.solver_parameters(e, cell.side, fibre_cell.NON_ORTHOGONAL), "U": e["U"],
                   "np": launch.np, "decomposition": (launch.np, 1, 1), "coupling": "none",
                   "deck": '"none"', "demStepsPerFluidStep": e["coupling_interval"],
@@ -192,7 +233,8 @@ def run_solved(e, out_dir, launch):
     counts = json.loads(results.read_text())
     counts["escaped"] = counts["escaped_outlet"] + counts.pop("removed_outside")
     dp_ref = references.kuwabara_pressure_drop(e["alpha"], e["mu"], e["U"], cell.side, e["fibre_diameter"])
-    return counts, band_flux, {"pressure_drop_pa": flow[-1][1], "reference_pressure_drop_pa": dp_ref}
+    return counts, band_flux, {"pressure_drop_pa": flow[-1][1], "reference_pressure_drop_pa": dp_ref,
+                               "square_cell_interception": square_cell_interception(case, e)}
 
 
 def execute(e, out_dir, launch):

@@ -17,6 +17,7 @@ class FibreCell:
     cells_arc: int          # cells along each quarter arc
     cells_radial: int       # cells from the fibre to the cell side
     depth: float            # extrusion (one cell, empty)
+    wall_cell: float = 0.0  # radial length of the cells on the fibre [m]; 0: the arc spacing
 
     @property
     def radius(self):
@@ -27,10 +28,11 @@ class FibreCell:
         return self.fibre_diameter * math.sqrt(math.pi / (4.0 * self.alpha))
 
     def radial_grading(self):
-        """Last-to-first radial cell ratio making the first cell as long as the arc spacing."""
+        """Last-to-first radial cell ratio making the first cell wall_cell long (default: as long
+        as the arc spacing)."""
         a, h = self.radius, 0.5 * self.side
         length = 0.5 * (h - a + h * math.sqrt(2.0) - a)        # mean radial extent of a block
-        target = a * (0.5 * math.pi) / self.cells_arc
+        target = self.wall_cell or a * (0.5 * math.pi) / self.cells_arc
         n = self.cells_radial
         if n == 1 or length / n <= target:
             return 1.0

@@ -188,7 +188,13 @@ void Foam::couplingHook::beforeFluidStep()
     couplingSeconds_ += std::chrono::duration<double>((t1 - t0) + (t3 - t2)).count();
     demSeconds_ += std::chrono::duration<double>(t2 - t1).count();
     particleCouplings_ += returnReduce(scalar(dem_->nLocal()), sumOp<scalar>());
-    settled_ = stopWhenSettled_ && dem_->countMoving() == 0;
+    if (stopWhenSettled_)
+    {
+        const long moving = dem_->countMoving();
+        if (released_ < 0) released_ = moving;
+        Info<< "progress " << released_ - moving << "/" << released_ << " settled" << endl;
+        settled_ = moving == 0;
+    }
     Info<< "coupling: " << returnReduce(label(dem_->nLocal()), sumOp<label>()) << " particles, "
         << coupler_->removedOutside() << " removed outside the mesh so far" << endl;
 }

@@ -60,6 +60,7 @@ private:
     std::unique_ptr<Filtration::Coupler> coupler_;
     double couplingSeconds_ = 0, demSeconds_ = 0, particleCouplings_ = 0;   // timing
     bool frozenFlow_ = false, stopWhenSettled_ = false, settled_ = false;
+    long released_ = -1;                 // particles moving at the first interval
     wordList report_;
     fileName results_;
 

@@ -59,6 +59,7 @@ int main(int argc, char *argv[])
         {
             Info<< "Every particle is captured or gone: end" << nl;
             runTime.writeAndEnd();
+            driver.write();
             break;
         }
 
@@ -102,6 +103,7 @@ int main(int argc, char *argv[])
         {
             runTime.write();
         }
+        driver.write();
 
         runTime.printExecutionTime(Info);
     }

@@ -51,12 +51,29 @@ Foam::flowDriver::flowDriver
             if (mag(dir_[d]) < 0.5 && span[d] > SMALL && mesh.geometricD()[d] > 0) h = min(h, span[d]);
         }
         gradP_ = Utarget_*12*nu.value()/sqr(h);   // first guess: at most the needed force
+        // a restart continues from the force written with the fields
+        const IOdictionary saved(stateObject(IOobject::READ_IF_PRESENT));
+        if (saved.found("gradP")) gradP_ = saved.get<scalar>("gradP");
     }
     else
     {
         const scalar dp = dict.get<scalar>("pressureDrop");
         gradP_ = dp/(rho.value()*length_);
     }
+}
+
+Foam::IOobject Foam::flowDriver::stateObject(IOobject::readOption r) const
+{
+    const Time& runTime = mesh_.time();
+    return IOobject("flowDriverProperties", runTime.timeName(), "uniform", runTime, r, IOobject::NO_WRITE, false);
+}
+
+void Foam::flowDriver::write() const
+{
+    if (type_ != driverType::fixedFlowRate || !mesh_.time().writeTime()) return;
+    IOdictionary state(stateObject(IOobject::NO_READ));
+    state.add("gradP", gradP_);
+    state.regIOobject::writeObject(IOstream::ASCII, IOstream::currentVersion, IOstream::UNCOMPRESSED, true);
 }
 
 Foam::scalar Foam::flowDriver::superficialVelocity(const volVectorField& U) const

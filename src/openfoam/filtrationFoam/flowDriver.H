@@ -38,6 +38,7 @@ Description
 
 #include "volFields.H"
 #include "Enum.H"
+#include "IOdictionary.H"
 
 namespace Foam
 {
@@ -81,6 +82,12 @@ public:
 
     //- fixedFlowRate, after a time step: meet the flow rate by scaling g_p, U, phi and p by U/U_s
     void endStep(volVectorField& U, volScalarField& p, surfaceScalarField& phi);
+
+    //- fixedFlowRate, at write times: g_p to <time>/uniform/flowDriverProperties (read on restart)
+    void write() const;
+
+private:
+    IOobject stateObject(IOobject::readOption r) const;
 };
 
 }

@@ -2,11 +2,13 @@
 #include "treeDataCell.H"
 #include "indexedOctree.H"
 #include "leastSquaresGrad.H"
+#include "wallPolyPatch.H"
 
 const Foam::Enum<Foam::foamFluidField::interpolationType> Foam::foamFluidField::interpolationNames
 ({
     { interpolationType::cellPoint, "cellPoint" },
     { interpolationType::cellGradient, "cellGradient" },
+    { interpolationType::streamFunction, "streamFunction" },
 });
 
 Foam::foamFluidField::foamFluidField
@@ -17,8 +19,21 @@ Foam::foamFluidField::foamFluidField
 )
 :
     mesh_(U.mesh()), U_(U), p_(p), rho_(rho), Ksp_(Ksp), F_(F), deposit_(deposit),
-    interpolation_(interpolation), cellSize_(Foam::cbrt(mesh_.V().field()))
+    interpolation_(interpolation), cellSize_(Foam::cbrt(mesh_.V().field())), wallFace_(mesh_.nCells(), -1)
 {
+    // cells on a resting no-slip wall: their nearest such wall face
+    const vectorField& Cf = mesh_.faceCentres();
+    for (const polyPatch& patch : mesh_.boundaryMesh())
+    {
+        if (!isA<wallPolyPatch>(patch) || gMax(mag(U_.boundaryField()[patch.index()])) > VSMALL) continue;
+        forAll(patch, i)
+        {
+            const label f = patch.start() + i, c = patch.faceCells()[i], old = wallFace_[c];
+            const point& C = mesh_.C()[c];
+            if (old < 0 || magSqr(Cf[f] - C) < magSqr(Cf[old] - C)) wallFace_[c] = f;
+        }
+    }
+    if (interpolation_ == interpolationType::streamFunction) psi_.reset(new streamFunction2D(U_));
     update();
 }
 
@@ -33,6 +48,7 @@ void Foam::foamFluidField::update()
     // least squares: exact for a linear field on any mesh, boundary values included
     gradU_.reset(new volTensorField(fv::leastSquaresGrad<vector>(mesh_).calcGrad(U_, "gradU")));
     gradp_.reset(new volVectorField(fv::leastSquaresGrad<scalar>(mesh_).calcGrad(p_, "gradp")));
+    if (psi_) psi_->update(mesh_.lookupObject<surfaceScalarField>("phi"));
 }
 
 long Foam::foamFluidField::locate(const Filtration::Vec3& x, long hint) const
@@ -70,8 +86,35 @@ long Foam::foamFluidField::locate(const Filtration::Vec3& x, long hint) const
 Filtration::Vec3 Foam::foamFluidField::velocity(long cell, const Filtration::Vec3& x) const
 {
     const point pt(toPoint(x));
-    const vector u = interpolation_ == interpolationType::cellPoint ? Uint_->interpolate(pt, label(cell))
-        : U_[cell] + ((pt - mesh_.C()[cell]) & gradU_()[cell]);
+    if (interpolation_ == interpolationType::cellPoint)
+    {
+        const vector u = Uint_->interpolate(pt, label(cell));
+        return {u.x(), u.y(), u.z()};
+    }
+    if (psi_ && psi_->has(cell))
+    {
+        const vector u = psi_->velocity(cell, pt);
+        return {u.x(), u.y(), u.z()};
+    }
+    const point& C = mesh_.C()[cell];
+    vector u = U_[cell] + ((pt - C) & gradU_()[cell]);
+    const label f = wallFace_[cell];
+    if (f >= 0)
+    {
+        // between a resting no-slip wall and the cell centre: no slip and continuity give
+        // u_t ~ d and u_n ~ d^2 in the wall distance d; scale the reconstruction at the centre's
+        // distance d_C along the same normal accordingly (continuous at d = d_C)
+        const vector n = -mesh_.faceAreas()[f]/mag(mesh_.faceAreas()[f]);     // into the fluid
+        const point& Cf = mesh_.faceCentres()[f];
+        const scalar dC = (C - Cf) & n, d = (pt - Cf) & n;
+        if (dC > 0 && d < dC)
+        {
+            const scalar s = max(d, scalar(0))/dC;
+            const vector uC = U_[cell] + ((pt + (dC - d)*n - C) & gradU_()[cell]);
+            const scalar un = uC & n;
+            u = (uC - un*n)*s + un*s*s*n;
+        }
+    }
     return {u.x(), u.y(), u.z()};
 }
 

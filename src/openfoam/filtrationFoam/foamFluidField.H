@@ -9,6 +9,12 @@ Description
                      cell-point values; continuous across faces);
       cellGradient:  the cell value plus its least-squares gradient times (x - C) (second order,
                      exact for linear fields, no tetrahedron search: several times cheaper);
+                     between a resting no-slip wall and the centre of a cell on it, the
+                     wall-normal part scaled as d^2 and the tangential part as d (the leading
+                     terms of no-slip flow; interception of small particles depends on them);
+      streamFunction: 2D meshes only: the velocity of a stream function built from the face
+                     fluxes (streamFunction2D.H): tracers stay on their streamlines; cells that
+                     are not quadrilaterals fall back to cellGradient;
      momentum sources go to particleKsp / particleForce, deposits to the Darcy model's
     field. Particles are located by a face walk from their last cell, else by the mesh's cell octree.
 \*---------------------------------------------------------------------------*/
@@ -18,6 +24,7 @@ Description
 
 #include "fvCFD.H"
 #include "interpolationCellPoint.H"
+#include "streamFunction2D.H"
 #include "fluid_field.h"
 
 namespace Foam
@@ -33,7 +40,7 @@ class foamFluidField : public Filtration::FluidField
     volVectorField& F_;
     volScalarField* deposit_;
 public:
-    enum class interpolationType { cellPoint, cellGradient };
+    enum class interpolationType { cellPoint, cellGradient, streamFunction };
     static const Enum<interpolationType> interpolationNames;
 
 private:
@@ -43,6 +50,8 @@ private:
     autoPtr<volTensorField> gradU_;
     autoPtr<volVectorField> gradp_;
     scalarField cellSize_;
+    labelList wallFace_;          // per cell: its nearest resting no-slip wall face, -1: none
+    autoPtr<streamFunction2D> psi_;
 
     static constexpr int maxWalk_ = 64;     // cells walked from the hint before searching
 

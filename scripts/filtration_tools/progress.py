@@ -1,0 +1,73 @@
+"""Running the solvers with their output streamed to a log, and a progress bar with ETA.
+
+The bar goes to stderr on a terminal (or when FILTRATION_PROGRESS=1) once a run has taken more
+than a few seconds; short runs and logs of CI stay clean. Each application reports its progress
+in its own words: filtration-dem prints "progress I/N", OpenFOAM solvers "Time = t".
+"""
+import os
+import re
+import subprocess
+import sys
+import time
+
+SHOW_AFTER_S = 3.0
+
+
+class Progress:
+    def __init__(self, label, stream=sys.stderr):
+        self.label, self.stream = label, stream
+        self.t0 = time.perf_counter()
+        self.enabled = stream.isatty() or os.environ.get("FILTRATION_PROGRESS") == "1"
+        self.shown = False
+
+    def update(self, fraction):
+        elapsed = time.perf_counter() - self.t0
+        if not self.enabled or elapsed < SHOW_AFTER_S or fraction <= 0:
+            return
+        fraction = min(fraction, 1.0)
+        eta = elapsed * (1 - fraction) / fraction
+        bar = "#" * int(30 * fraction)
+        self.stream.write(f"\r[{self.label}] [{bar:30s}] {fraction:6.1%}  {elapsed:6.0f} s, ETA {eta:5.0f} s ")
+        self.stream.flush()
+        self.shown = True
+
+    def close(self):
+        if self.shown:
+            self.stream.write("\n")
+            self.stream.flush()
+
+
+def dem_progress(line):
+    m = re.match(r"progress (\d+)/(\d+)", line)
+    return int(m.group(1)) / int(m.group(2)) if m else None
+
+
+def foam_time_progress(start, end):
+    """Time over the run's time span, unless the coupling reports settled particles."""
+    def parse(line):
+        if line.startswith("progress "):
+            return dem_progress(line)
+        m = re.match(r"Time = (\S+)$", line.strip())
+        if not m or end <= start:
+            return None
+        try:
+            return (float(m.group(1)) - start) / (end - start)
+        except ValueError:
+            return None
+    return parse
+
+
+def run_streamed(cmd, log_path, label, parse=None, **popen):
+    """Run cmd with stdout and stderr into log_path, updating a progress bar from parse(line)."""
+    bar = Progress(label)
+    with open(log_path, "w") as log:
+        proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                                errors="replace", **popen)
+        for line in proc.stdout:
+            log.write(line)
+            fraction = parse(line) if parse else None
+            if fraction is not None:
+                bar.update(fraction)
+        code = proc.wait()
+    bar.close()
+    return code

@@ -1,0 +1,92 @@
+"""singleFibre against the Kuwabara-cell references (DESIGN 5, issue acceptance).
+
+Releases are stratified by flux, so a measured efficiency is exact to one particle at each edge
+of the captured band: with the band half-width set to a few times the expected capture offset
+(the run itself fails if an outermost released particle is captured) and 4000 particles, that
+quantisation stays below 0.5 %. The remaining error is the trajectory integration
+(steps_per_radius 50: -1.3 % on E_R at R 0.1, converged at 100) and, for flow=solved, the square
+cell and its mesh against the circular Kuwabara cell.
+"""
+import pytest
+
+from conftest import run_case
+from filtration_tools import references
+
+INTERCEPTION = [(alpha, R) for alpha in (0.05, 0.1) for R in (0.05, 0.1, 0.2, 0.3)]
+INERTIAL = [(R, stk) for R in (0.0, 0.1, 0.2) for stk in (0.1, 0.3, 1.0, 2.0)]
+
+
+def band_for(expected, R):
+    """Release half-width, in (a + r_p), of 3x the expected capture offset E a (at least 0.1)."""
+    return min(1.25, max(0.1, 3 * expected / (1 + R)))
+
+
+def run_single_fibre(tmp_path, flow, alpha, R, stk, expected, n=4000):
+    return run_case("singleFibre", tmp_path / "run", f"flow={flow}", f"alpha={alpha}", f"R={R}", f"Stk={stk}",
+                    f"n_particles={n}", f"release_halfwidth={band_for(expected, R)}")
+
+
+def check_conservation(check, res):
+    check("particles accounted for (captured + escaped)", res["injected"], res["captured"] + res["escaped"], 0)
+
+
+@pytest.mark.e2e
+@pytest.mark.validate
+@pytest.mark.parametrize("alpha,R", INTERCEPTION)
+def test_interception_in_kuwabara_flow(tmp_path, check, alpha, R):
+    E_R = references.interception_efficiency(alpha, R)
+    res = run_single_fibre(tmp_path, "kuwabara", alpha, R, 0.0, E_R)
+    check(f"E, kuwabara, alpha {alpha}, R {R}, Stk 0", E_R, res["efficiency"], 0.03, rel=True)
+    check_conservation(check, res)
+
+
+@pytest.mark.e2e
+@pytest.mark.validate
+@pytest.mark.parametrize("alpha,R", INTERCEPTION)
+def test_interception_in_solved_square_cell(tmp_path, check, alpha, R):
+    """Two comparisons. Tracking: against the solved field's own interception psi(a + r_p)/(U a)
+    at the fibre's side (square_cell_interception), 5 %: time stepping (-1.3 % at R 0.1) and
+    the release quantisation. Geometry: the square cell captures 10-20 % more than the circular
+    Kuwabara cell at alpha 0.05-0.1 (+11 % at alpha 0.05, R 0.1 converged over resolution
+    16/24/32: 0.01275/0.01250/0.01240 against 0.01115), so 25 % against E_R."""
+    E_R = references.interception_efficiency(alpha, R)
+    res = run_single_fibre(tmp_path, "solved", alpha, R, 0.0, 1.2 * E_R)
+    own = res["square_cell_interception"]
+    check(f"E, solved, alpha {alpha}, R {R}: tracking vs the field's psi", own, res["efficiency"], 0.05, rel=True)
+    check(f"E, solved vs Kuwabara E_R, alpha {alpha}, R {R}", E_R, res["efficiency"], 0.25, rel=True)
+    check_conservation(check, res)
+
+
+@pytest.mark.e2e
+@pytest.mark.validate
+@pytest.mark.parametrize("R,stk", INERTIAL)
+def test_inertial_capture_in_kuwabara_flow(tmp_path, check, R, stk):
+    """alpha 0.1: within 5 % plus two standard errors of the trajectory reference; point particles
+    (R 0) below the critical Stokes number 0.379 are never captured."""
+    alpha = 0.1
+    res = run_single_fibre(tmp_path, "kuwabara", alpha, R, stk, references.inertial_efficiency(alpha, max(R, 0.1), stk))
+    R_run = res["parameters"]["R"]                       # R 0 runs as 0.01 (single_fibre.POINT_R)
+    E = references.inertial_efficiency(alpha, R_run, stk)
+    check(f"E, kuwabara, alpha {alpha}, R {R_run}, Stk {stk}", E, res["efficiency"],
+          0.05 * E + 2 * res["efficiency_stderr"])
+    if R == 0.0 and stk < references.critical_stokes_number(alpha):
+        # below Stk_c point particles never reach the fibre; the run's R 0.01 particles are
+        # caught only by interception plus its inertial gain, both in the reference above
+        check(f"point particles captured below Stk_c, Stk {stk} (reference)", 0.0,
+              references.inertial_efficiency(alpha, 0.0, stk), 0.0)
+        assert res["efficiency"] < 0.01 * references.inertial_efficiency(alpha, R_run, 1.0)
+    check_conservation(check, res)
+
+
+@pytest.mark.e2e
+@pytest.mark.parametrize("setting,named", [
+    ("R=0.9", "particle_diameter"),              # no room between the fibre and the cell boundary
+    ("U=10", "Reynolds"),                        # not creeping flow
+    ("flow=potential", "flow"),
+    ("alpha=0", "alpha"),
+])
+def test_bad_input_is_named(tmp_path, setting, named):
+    from conftest import run_launcher
+    res = run_launcher("run", "singleFibre", "--out", tmp_path / "run", "--set", setting)
+    assert res.returncode == 2 and named in res.stderr, res.stderr
+    assert not (tmp_path / "run" / "results.json").exists()
