@@ -4,8 +4,8 @@ channelParticles with 1e3, 1e4 and 1e5 particles (4 um for 1e5, to keep the rele
 near 1 % solid): coupling time (fluid interpolation set-up, locate, sample, exchange, momentum
 source, deposit) as a fraction of the coupled run and in ns per particle per coupling, one
 session. The scene is contact-free (no pair style, drag only), the cheapest possible DEM step,
-so the fraction is an upper bound; it is shown for 5 and 25 DEM steps per coupling interval
-(the same interval, 5e-4 s, split finer), and for both fluid interpolations at 1e5 particles.
+so the fraction is an upper bound; it is shown for 5, 25 and 50 DEM steps per coupling interval
+(the same interval, 5e-4 s, split finer) and for both fluid interpolations at 1e5 particles.
 """
 import pytest
 
@@ -16,7 +16,7 @@ from conftest import run_case
 def test_coupling_cost_against_particle_count(tmp_path):
     rows = []
     runs = [(n, d, 5, "cellGradient") for n, d in ((1000, 1e-5), (10000, 1e-5), (100000, 4e-6))]
-    runs += [(100000, 4e-6, 25, "cellGradient"), (100000, 4e-6, 5, "cellPoint")]
+    runs += [(100000, 4e-6, 25, "cellGradient"), (100000, 4e-6, 50, "cellGradient"), (100000, 4e-6, 5, "cellPoint")]
     for n, d, steps, interpolation in runs:
         res = run_case("channelParticles", tmp_path / f"n{n}-{steps}-{interpolation}", f"n_particles={n}",
                        f"particle_diameter={d}", f"dem_steps={steps}", f"dem_dt={5e-4 / steps!r}",

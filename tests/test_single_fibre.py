@@ -18,7 +18,7 @@ INERTIAL = [(R, stk) for R in (0.0, 0.1, 0.2) for stk in (0.1, 0.3, 1.0, 2.0)]
 
 def band_for(expected, R):
     """Release half-width, in (a + r_p), of 3x the expected capture offset E a (at least 0.1)."""
-    return min(1.25, max(0.1, 3 * expected / (1 + R)))
+    return min(1.25, max(0.1, 3 * expected / (1 + R)))  # the scene's own auto band, for any Stk
 
 
 def run_single_fibre(tmp_path, flow, alpha, R, stk, expected, n=4000):
@@ -80,7 +80,7 @@ def test_inertial_capture_in_kuwabara_flow(tmp_path, check, R, stk):
 
 @pytest.mark.e2e
 @pytest.mark.parametrize("setting,named", [
-    ("R=0.9", "particle_diameter"),              # no room between the fibre and the cell boundary
+    ("R=3", "particle_diameter"),                # no room between the fibre and the cell boundary
     ("U=10", "Reynolds"),                        # not creeping flow
     ("flow=potential", "flow"),
     ("alpha=0", "alpha"),
@@ -90,3 +90,21 @@ def test_bad_input_is_named(tmp_path, setting, named):
     res = run_launcher("run", "singleFibre", "--out", tmp_path / "run", "--set", setting)
     assert res.returncode == 2 and named in res.stderr, res.stderr
     assert not (tmp_path / "run" / "results.json").exists()
+
+
+@pytest.mark.e2e
+@pytest.mark.long
+@pytest.mark.parametrize("stk", [0.5, 1.0])
+def test_solved_inertial_capture_converges_over_resolution(tmp_path, check, stk):
+    """flow=solved beside flow=kuwabara (alpha 0.1, R 0.1): the square cell's inertial efficiency
+    converges over resolution 8/16/32 (Richardson: the 16-32 change below the 8-16 change); the
+    Kuwabara value is reported, not a bound (wake of the upstream fibre, README)."""
+    runs = {}
+    for resolution in (8, 16, 32):
+        res = run_case("singleFibre", tmp_path / f"r{resolution}", "alpha=0.1", "R=0.1", f"Stk={stk}",
+                       f"resolution={resolution}")
+        runs[resolution] = res["efficiency"]
+    kuwabara = run_case("singleFibre", tmp_path / "k", "flow=kuwabara", "alpha=0.1", "R=0.1", f"Stk={stk}")
+    print(f"Stk {stk}: solved {runs}, kuwabara {kuwabara['efficiency']:.5f}, "
+          f"reference {references.inertial_efficiency(0.1, 0.1, stk):.5f}")
+    check(f"solved E, resolution 16 vs 32, Stk {stk}", runs[32], runs[16], abs(runs[8] - runs[16]))

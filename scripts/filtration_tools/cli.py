@@ -1,4 +1,4 @@
-"""Command line of scripts/filtration: setup, run, test."""
+"""Command line of scripts/filtration: setup, run, sweep, report, test."""
 import argparse
 import json
 import os
@@ -60,6 +60,21 @@ def cmd_test(args):
     return subprocess.run(cmd, cwd=REPO, env=env).returncode
 
 
+def cmd_sweep(args):
+    from .sweep import sweep
+    out = Path(args.out) if args.out else RUNS / f"sweep-{args.case}-{time.strftime('%Y%m%d-%H%M%S')}"
+    return sweep(args.case, args.vary, args.set, args.np, out, args.overwrite)
+
+
+def cmd_report(args):
+    # matplotlib lives in the project's virtual environment
+    from .report import load
+    load(args.dir)                                     # a clear error for a folder without results
+    setup(quiet=True)
+    env = dict(os.environ, PYTHONPATH=str(REPO / "scripts"))
+    return subprocess.run([str(VENV / "bin" / "python"), "-m", "filtration_tools.report", args.dir], env=env).returncode
+
+
 def parser():
     p = argparse.ArgumentParser(prog="filtration", description=__doc__)
     sub = p.add_subparsers(dest="command", required=True)
@@ -72,6 +87,18 @@ def parser():
     r.add_argument("--hostfile", help="MPI hostfile")
     r.add_argument("--overwrite", action="store_true", help="replace results.json of an earlier run in --out")
     r.set_defaults(func=cmd_run)
+    w = sub.add_parser("sweep", help="run a scene over parameter values on MPI ranks, gather one table")
+    w.add_argument("case", help=f"one of: {', '.join(sorted(cases.CASES))}")
+    w.add_argument("--vary", action="append", default=[], required=True, metavar="KEY=V1,V2,...",
+                   help="values of one parameter (several --vary: every combination)")
+    w.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="fixed parameter")
+    w.add_argument("--np", type=int, default=1, help="MPI ranks running runs side by side")
+    w.add_argument("--out", help="output folder (default build/runs/sweep-CASE-TIME)")
+    w.add_argument("--overwrite", action="store_true", help="replace sweep.json of an earlier sweep in --out")
+    w.set_defaults(func=cmd_sweep)
+    rp = sub.add_parser("report", help="PNG plots of a sweep or run folder")
+    rp.add_argument("dir", help="folder with sweep.json or results.json")
+    rp.set_defaults(func=cmd_report)
     t = sub.add_parser("test", help="run the test suite (C++ unit tests included)")
     t.add_argument("pytest_args", nargs=argparse.REMAINDER, help="passed to pytest")
     t.set_defaults(func=cmd_test)

@@ -174,7 +174,7 @@ def read_patch_faces(case, patch):
 def _read_list(path, text, m):
     n, start = int(m.group(2)), m.end()
     if m.group(1) == "scalar":
-        values = [float(v) for v in text[start:].split(None, n)[:n]]
+        values = [float(v.rstrip(");")) for v in text[start:].split(None, n)[:n]]   # short lists sit on one line
     else:
         values = []
         for v in VECTOR.finditer(text, start):

@@ -50,7 +50,8 @@ PARAMETERS = [
     *FLUID,
     Param("n_particles", 2000, "1", "particles released", lo=1),
     Param("release", "stratified", "", "release positions", choices=("stratified", "random")),
-    positive("release_halfwidth", 1.25, "1", "release band half-width in (a + r_p), at most the cell"),
+    Param("release_halfwidth", 0.0, "1", "release band half-width in (a + r_p), at most the cell; 0: auto "
+          "(1.25 with inertia, Stk >= 0.05; else 3 E_R/(1 + R), at least 0.1)", lo=0.0),
     Param("seed", 1, "1", "random release (and z positions)", lo=0),
     Param("resolution", 16, "1", "flow=solved: cells along each quarter of the fibre and radially", lo=4),
     positive("wall_cell", 0.5, "1", "flow=solved: radial size of the cells on the fibre in particle radii "
@@ -90,7 +91,14 @@ def derive(v):
     span = 0.5 * e["cell_side"] if v["flow"] == "solved" else e["kuwabara_radius"]
     if a + 2 * r_p >= span:
         raise UsageError(f"particle_diameter {d_p:g} m does not fit between the fibre and the cell boundary")
-    e["release_band"] = min(span, v["release_halfwidth"] * (a + r_p))
+    halfwidth = v["release_halfwidth"]
+    if not halfwidth:
+        # inertia-free capture stays near the limiting streamline of interception: a band of 3x
+        # its offset (the run fails if the band's edge particles are caught)
+        E_R = references.interception_efficiency(v["alpha"], e["R"])
+        halfwidth = 1.25 if e["Stk"] >= 0.05 else min(1.25, max(0.1, 3 * 1.3 * E_R / (1 + e["R"])))
+    e["release_halfwidth"] = halfwidth
+    e["release_band"] = min(span, halfwidth * (a + r_p))
     if e["reynolds_number"] > 0.1:
         raise UsageError(f"U, mu, rho_f: fibre Reynolds number {e['reynolds_number']:.3g} > 0.1; the scene "
                          "(Stokes drag, creeping flow references) is for creeping flow")

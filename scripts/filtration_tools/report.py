@@ -1,0 +1,103 @@
+"""scripts/filtration report DIR: PNG plots of a sweep (DIR/sweep.json) or of one run (DIR/results.json).
+
+  efficiency_vs_stk.png  singleFibre sweeps over Stk: measured efficiency (two standard errors)
+                         per flow, R and alpha, with the references of references.py: exact
+                         interception, the trajectory reference in the Kuwabara cell, the
+                         Stechkina-Kirsch-Fuchs correlation (for information only, DESIGN 5) and
+                         the critical Stokes number of point particles marked;
+  pressure_drop.png      pressure drop against time of every run that has a series.
+"""
+import json
+from collections import defaultdict
+from pathlib import Path
+
+from . import references
+from .params import UsageError
+
+
+def load(folder):
+    folder = Path(folder)
+    if (folder / "sweep.json").exists():
+        return json.loads((folder / "sweep.json").read_text())["runs"]
+    if (folder / "results.json").exists():
+        return [json.loads((folder / "results.json").read_text())]
+    raise UsageError(f"{folder}: no sweep.json or results.json to report")
+
+
+def efficiency_plot(runs, path, plt):
+    groups = defaultdict(list)
+    for r in runs:
+        p = r["parameters"]
+        groups[(p["flow"], round(p["R"], 6), p["alpha"])].append((p["Stk"], r["efficiency"], r["efficiency_stderr"]))
+    fig, ax = plt.subplots(figsize=(7.5, 5))
+    stk_max = max(s for pts in groups.values() for s, _, _ in pts)
+    grid = [stk_max * k / 24 for k in range(25)]
+    refs_done = set()
+    for (flow, R, alpha), pts in sorted(groups.items()):
+        pts.sort()
+        line = ax.errorbar([s for s, _, _ in pts], [e for _, e, _ in pts], yerr=[2 * d for _, _, d in pts],
+                           marker="o", ls="none", capsize=3, label=f"{flow}, R {R:g}, alpha {alpha:g}")
+        colour = line[0].get_color()
+        if (R, alpha) in refs_done:
+            continue
+        refs_done.add((R, alpha))
+        ax.plot(grid, [references.inertial_efficiency(alpha, R, s) for s in grid], "-", color=colour, lw=1,
+                label=f"trajectory reference, R {R:g}, alpha {alpha:g}")
+        E_R = references.interception_efficiency(alpha, R)
+        ax.axhline(E_R, color=colour, ls=":", lw=1, label=f"exact interception E_R {E_R:.4g}")
+        ax.plot(grid, [E_R + references.stechkina_impaction(alpha, R, s) for s in grid], "--", color=colour,
+                lw=0.8, alpha=0.6, label="E_R + Stechkina-Kirsch-Fuchs (information)")
+    for alpha in sorted({a for _, _, a in groups}):
+        stk_c = references.critical_stokes_number(alpha)
+        ax.axvline(stk_c, color="grey", lw=0.8)
+        ax.text(stk_c, ax.get_ylim()[1] * 0.95, f" Stk_c {stk_c:.3f} (alpha {alpha:g})", fontsize=8, va="top")
+    ax.set_xlabel("Stokes number Stk = rho_p d_p^2 U / (18 mu d_f)")
+    ax.set_ylabel("single-fibre efficiency E")
+    ax.set_ylim(bottom=0)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def pressure_plot(runs, path, plt):
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for r in runs:
+        series = r.get("coupled_pressure_drop_series") or r.get("pressure_drop_series")
+        if series:
+            ax.plot([t for t, _ in series], [dp for _, dp in series], label=r.get("dir", r["case"]))
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("pressure drop [Pa]")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def report(folder):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    folder = Path(folder)
+    runs = [r for r in load(folder) if r.get("status", "ok") == "ok"]
+    written = []
+    if any(r["case"] == "singleFibre" for r in runs):
+        written.append(folder / "efficiency_vs_stk.png")
+        efficiency_plot([r for r in runs if r["case"] == "singleFibre"], written[-1], plt)
+    if any(r.get("coupled_pressure_drop_series") or r.get("pressure_drop_series") for r in runs):
+        written.append(folder / "pressure_drop.png")
+        pressure_plot(runs, written[-1], plt)
+    if not written:
+        raise UsageError(f"{folder}: nothing to plot (no singleFibre runs, no pressure-drop series)")
+    for p in written:
+        print(f"[report] {p}")
+    return written
+
+
+if __name__ == "__main__":
+    import sys
+    try:
+        report(sys.argv[1])
+    except UsageError as e:
+        print(f"filtration: error: {e}", file=sys.stderr)
+        sys.exit(2)

@@ -1,0 +1,136 @@
+"""scripts/filtration sweep: one scene over a grid of parameter values, the runs spread over MPI
+ranks with mpi4py, one table gathered.
+
+Every combination is checked (the scene's derive) before anything runs. With --np N the launcher
+starts N worker ranks (python -m filtration_tools.sweep under mpirun); rank r runs the runs
+r, r + N, ... serially, each in DIR/run-KKK (its own results.json), and rank 0 gathers them into
+DIR/sweep.json and prints the table. The children each rank starts (LIGGGHTS, OpenFOAM) are
+serial programs: the worker's MPI environment is removed from their environment.
+"""
+import itertools
+import json
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+from . import cases
+from .cases.base import Launch, RunFailed
+from .params import UsageError, resolve
+
+COLUMNS = ("efficiency", "efficiency_stderr", "interception_reference", "square_cell_interception",
+           "pressure_drop_pa", "wall_time_s")
+
+
+def parse_vary(items):
+    """['Stk=0,0.1', 'R=0.1'] -> [('Stk', ['0', '0.1']), ('R', ['0.1'])]"""
+    out = []
+    for item in items:
+        key, sep, values = item.partition("=")
+        if not sep or not values:
+            raise UsageError(f"--vary expects KEY=V1,V2,..., got '{item}'")
+        out.append((key.strip(), [v.strip() for v in values.split(",") if v.strip()]))
+    return out
+
+
+def plan(case_name, vary, sets):
+    """The runs of the sweep: a list of (label values, --set list), each checked by the scene."""
+    case = cases.get(case_name)
+    runs = []
+    for combo in itertools.product(*(values for _, values in vary)):
+        settings = list(sets) + [f"{k}={v}" for (k, _), v in zip(vary, combo)]
+        case.derive(resolve(case.parameters, settings))          # bad input: UsageError now
+        runs.append({"vary": dict(zip((k for k, _ in vary), combo)), "set": settings})
+    return runs
+
+
+def run_one(case_name, run, out_dir):
+    from .cli import write_json_atomic
+    case = cases.get(case_name)
+    effective = case.derive(resolve(case.parameters, run["set"]))
+    out_dir.mkdir(parents=True, exist_ok=True)
+    t0 = time.perf_counter()
+    try:
+        outputs = case.execute(effective, str(out_dir), Launch(1))
+        status = "ok"
+    except RunFailed as e:
+        outputs, status = {"error": str(e)}, "failed"
+    results = {"case": case_name, "parameters": effective, "np": 1, "wall_time_s": time.perf_counter() - t0,
+               "status": status, **outputs}
+    write_json_atomic(out_dir / "results.json", results)
+    return {"vary": run["vary"], "dir": out_dir.name, **results}
+
+
+def table(rows, vary_keys):
+    cols = [c for c in COLUMNS if any(c in r and r[c] is not None for r in rows)]
+    lines = ["  ".join(f"{k:>10s}" for k in vary_keys) + "  " + "  ".join(f"{c[:24]:>24s}" for c in cols)]
+    for r in rows:
+        cells = [f"{r['vary'][k]:>10s}" for k in vary_keys]
+        for c in cols:
+            v = r.get(c)
+            cells.append(f"{v:24.6g}" if isinstance(v, (int, float)) else f"{str(v if v is not None else '-'):>24s}")
+        lines.append("  ".join(cells) + ("" if r.get("status") == "ok" else f"  FAILED: {r.get('error', '')[:80]}"))
+    return "\n".join(lines)
+
+
+def worker(spec_path):
+    """Runs this rank's share of the sweep; rank 0 gathers and writes sweep.json."""
+    spec = json.loads(Path(spec_path).read_text())
+    try:
+        from mpi4py import MPI
+        comm = MPI.COMM_WORLD
+        rank, size = comm.Get_rank(), comm.Get_size()
+    except ImportError:
+        comm, rank, size = None, 0, 1
+    # the children are serial programs of their own: no inherited MPI job environment
+    for key in [k for k in os.environ if k.startswith(("OMPI_", "PMIX_", "PMI_"))]:
+        del os.environ[key]
+    out = Path(spec["out"])
+    mine = [(k, run) for k, run in enumerate(spec["runs"]) if k % size == rank]
+    rows = []
+    for k, run in mine:
+        print(f"[sweep] rank {rank}: run {k + 1}/{len(spec['runs'])} {run['vary']}", flush=True)
+        rows.append((k, run_one(spec["case"], run, out / f"run-{k:03d}")))
+    gathered = comm.gather(rows, root=0) if comm else [rows]
+    if rank == 0:
+        from .cli import write_json_atomic
+        ordered = [row for _, row in sorted(r for part in gathered for r in part)]
+        write_json_atomic(out / "sweep.json", {"case": spec["case"], "vary": spec["vary"], "set": spec["set"],
+                                               "np": size, "runs": ordered})
+        print(table(ordered, list(spec["vary"])), flush=True)
+        print(f"[sweep] table: {out / 'sweep.json'}")
+    return 0
+
+
+def sweep(case_name, vary_items, sets, np_, out, overwrite):
+    from .cli import write_json_atomic
+    from .paths import REPO, VENV
+    from .setup_env import setup
+    vary = parse_vary(vary_items)
+    runs = plan(case_name, vary, sets)
+    if np_ < 1:
+        raise UsageError(f"--np must be at least 1, got {np_}")
+    if (out / "sweep.json").exists() and not overwrite:
+        raise UsageError(f"{out / 'sweep.json'} exists from an earlier sweep; choose another --out or pass --overwrite")
+    setup(quiet=True)
+    out.mkdir(parents=True, exist_ok=True)
+    spec = out / "sweep-spec.json"
+    write_json_atomic(spec, {"case": case_name, "vary": {k: v for k, v in vary}, "set": list(sets),
+                             "out": str(out), "runs": runs})
+    print(f"[sweep] {case_name}: {len(runs)} runs on {np_} rank(s) -> {out}", flush=True)
+    cmd = [str(VENV / "bin" / "python"), "-m", "filtration_tools.sweep", str(spec)]
+    if np_ > 1:
+        cmd = Launch(np_).mpi_prefix() + cmd
+    env = dict(os.environ, PYTHONPATH=str(REPO / "scripts"))
+    code = subprocess.run(cmd, env=env).returncode
+    if code != 0 or not (out / "sweep.json").exists():
+        raise RunFailed(f"sweep workers stopped (exit {code}); see the runs in {out}")
+    failed = [r for r in json.loads((out / "sweep.json").read_text())["runs"] if r.get("status") != "ok"]
+    if failed:
+        raise RunFailed(f"{len(failed)} of {len(runs)} runs failed (first: {failed[0]['dir']}: {failed[0].get('error')})")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(worker(sys.argv[1]))

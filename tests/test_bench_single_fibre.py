@@ -1,0 +1,39 @@
+"""Benchmark (opt-in: -m bench): singleFibre speed against error, the table behind the README's
+choice of defaults. One session, one scene: alpha 0.1, R 0.1, Stk 0.5 (interception and
+inertia together), reference the trajectory integration in the Kuwabara cell.
+
+  flow=kuwabara: DEM steps per fibre-radius time (steps_per_radius), DEM steps per coupling
+                 (coupling_interval) and particle count, each varied from the default alone;
+  flow=solved:   mesh resolution 8/16/32 (its error against the finest, the square cell's own
+                 converged value; the square cell differs from the Kuwabara cell by geometry).
+"""
+import pytest
+
+from conftest import run_case
+from filtration_tools import references
+
+SCENE = ["alpha=0.1", "R=0.1", "Stk=0.5"]
+
+
+@pytest.mark.bench
+def test_single_fibre_speed_against_error(tmp_path):
+    E_ref = references.inertial_efficiency(0.1, 0.1, 0.5)
+    rows = []
+    variants = [("default", [])] + [(f"steps_per_radius={v}", [f"steps_per_radius={v}"]) for v in (12.5, 25, 100)]
+    variants += [(f"coupling_interval={v}", [f"coupling_interval={v}"]) for v in (2, 5, 10)]
+    variants += [(f"n_particles={v}", [f"n_particles={v}"]) for v in (500, 8000)]
+    for k, (label, sets) in enumerate(variants):
+        res = run_case("singleFibre", tmp_path / f"k{k}", "flow=kuwabara", *SCENE, *sets)
+        rows.append(("kuwabara", label, res["efficiency"], res["efficiency_stderr"], E_ref, res["wall_time_s"]))
+    solved = []
+    for resolution in (8, 16, 32):
+        res = run_case("singleFibre", tmp_path / f"s{resolution}", "flow=solved", *SCENE, f"resolution={resolution}")
+        solved.append((f"resolution={resolution}", res["efficiency"], res["efficiency_stderr"], res["wall_time_s"]))
+    finest = solved[-1][1]
+    rows += [("solved", label, E, d, finest, t) for label, E, d, t in solved]
+    print(f"\nreference: trajectory E(alpha 0.1, R 0.1, Stk 0.5) = {E_ref:.5f}; solved rows against resolution 32")
+    print(f"{'flow':9s} {'setting':24s} {'E':>9s} {'stderr':>9s} {'error':>8s} {'wall [s]':>9s} {'speed':>6s}")
+    base = {flow: t for flow, label, _, _, _, t in rows if label in ("default", "resolution=16")}
+    for flow, label, E, d, ref, t in rows:
+        print(f"{flow:9s} {label:24s} {E:9.5f} {d:9.5f} {E / ref - 1:+8.2%} {t:9.2f} {base[flow] / t:5.2f}x")
+    assert all(abs(E / ref - 1) < 0.5 for _, _, E, _, ref, _ in rows)
