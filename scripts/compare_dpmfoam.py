@@ -243,16 +243,20 @@ def main():
         if dpm["added"] != args.n or dpm["moving_at_end"]:
             raise SystemExit(f"DPMFoam injected {dpm['added']} of {args.n} parcels, {dpm['moving_at_end']} still moving")
         E_dpm = dpm["stuck"] / args.n * weight
+        tracking = float(re.findall(r"ExecutionTime = (\S+) s", (case / "log.filtrationFoam.coupled").read_text())[-1])
         rows.append({"Stk": stk, "reference": ref["efficiency"], "ours": res["efficiency"], "ours_wall_s": wall,
+                     "ours_tracking_s": tracking,
                      "dpmfoam": E_dpm, "dpmfoam_wall_s": dpm["wall_time_s"], **dpm})
     (out / "comparison.json").write_text(json.dumps(rows, indent=2) + "\n")
-    print(f"{'Stk':>5s} {'reference':>10s} {'ours':>9s} {'error':>8s} {'wall':>7s} {'DPMFoam':>9s} {'error':>8s} "
-          f"{'wall':>7s} {'wall ratio':>10s}")
+    # wall times: ours in all (flow solve + tracking) and its tracking phase; DPMFoam starts from
+    # our solved flow, so its run is the tracking (re-solving the carrier each step)
+    print(f"{'Stk':>5s} {'reference':>10s} {'ours':>9s} {'error':>8s} {'all':>7s} {'tracking':>9s} {'DPMFoam':>9s} "
+          f"{'error':>8s} {'wall':>7s} {'tracking ratio':>15s}")
     for r in rows:
         ref = r["reference"]
         print(f"{r['Stk']:5.2f} {ref:10.5f} {r['ours']:9.5f} {r['ours'] / ref - 1:+8.2%} {r['ours_wall_s']:6.1f}s "
-              f"{r['dpmfoam']:9.5f} {r['dpmfoam'] / ref - 1:+8.2%} {r['dpmfoam_wall_s']:6.1f}s "
-              f"{r['dpmfoam_wall_s'] / r['ours_wall_s']:9.2f}x")
+              f"{r['ours_tracking_s']:8.2f}s {r['dpmfoam']:9.5f} {r['dpmfoam'] / ref - 1:+8.2%} "
+              f"{r['dpmfoam_wall_s']:6.1f}s {r['ours_tracking_s'] / r['dpmfoam_wall_s']:14.2f}x")
     print(f"[dpmfoam] {out / 'comparison.json'}")
 
 

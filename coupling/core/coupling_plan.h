@@ -5,8 +5,8 @@
      momentum feedback on when the particle volume fraction of the domain exceeds
                        `feedbackLoading` (dilute scenes: one-way coupling), or when forced
      deposit field     on when the fluid has a Darcy model (a plugging scene)
-   Checks: the particle CFL |u_f| dt / d_cell must stay below `maxCfl` (particles must not
-   skip cells between coupling updates): refused, naming the setting. tau/dt is reported but any
+   Checks: the particle CFL max over cells of |u_f| dt / d_cell must stay below `maxCfl`
+   (particles must not skip cells between coupling updates): refused, naming the setting. tau/dt is reported but any
    value is stable (exact drag integration).
 */
 #ifndef FILTRATION_COUPLING_PLAN_H
@@ -24,7 +24,7 @@ struct SceneFigures
   double minCellSize;           // [m]
   double particleVolume;        // sum over particles [m3]
   double domainVolume;          // [m3]
-  double maxFluidSpeed;         // [m/s]
+  double maxSpeedPerCellSize;   // max over cells of |u_f| / d_cell [1/s]
   double minRelaxationTime;     // tau = rho_p d^2 / (18 mu) of the smallest particle [s]
   double couplingInterval;      // DEM steps per interval x DEM step [s]
   bool darcyModel;              // the fluid has a Darcy (deposit) model
@@ -51,7 +51,7 @@ inline CouplingPlan planCoupling(const SceneFigures &s, const PlanSettings &p)
   CouplingPlan plan{};
   plan.sizeRatio = s.maxParticleDiameter / s.minCellSize;
   plan.loading = s.particleVolume / s.domainVolume;
-  plan.cfl = s.maxFluidSpeed * s.couplingInterval / s.minCellSize;
+  plan.cfl = s.maxSpeedPerCellSize * s.couplingInterval;
   plan.tauOverInterval = s.minRelaxationTime / s.couplingInterval;
   if (plan.cfl > p.maxCfl) {
     std::ostringstream msg;

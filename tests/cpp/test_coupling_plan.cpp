@@ -9,8 +9,9 @@ using namespace Filtration;
 namespace {
 SceneFigures dilute()
 {
-  // 5 um particles in 20 um cells, 1000 of them in a 1 mm^3 domain (volume fraction 6.5e-5)
-  return {5e-6, 2e-5, 1000 * 6.5e-17, 1e-9, 1e-3, 2.8e-6, 1e-4, false};
+  // 5 um particles in 20 um cells, 1000 of them in a 1 mm^3 domain (volume fraction 6.5e-5),
+  // 1 mm/s through the 20 um cells
+  return {5e-6, 2e-5, 1000 * 6.5e-17, 1e-9, 1e-3 / 2e-5, 2.8e-6, 1e-4, false};
 }
 }  // namespace
 

@@ -58,7 +58,8 @@ PARAMETERS = [
              "(at most the arc spacing): the capture distance r_p is resolved"),
     positive("steps_per_radius", 50.0, "1", "DEM steps per fibre-radius transit time a/U (more when a step "
              "would move a particle over half its radius)"),
-    Param("coupling_interval", 1, "1", "DEM steps per coupling (fluid sample) interval", lo=1),
+    Param("coupling_interval", 0, "1", "DEM steps per coupling (fluid sample) interval; 0: auto (the DEM "
+          "steps within 1/steps_per_radius of a/U)", lo=0),
     Param("interpolation", "streamFunction", "", "flow=solved: fluid velocity at the particles",
           choices=("streamFunction", "cellGradient", "cellPoint")),
     positive("max_transits", 60.0, "1", "longest run, in cell transit times s/U (stagnant particles)"),
@@ -86,7 +87,11 @@ def derive(v):
     e["kuwabara_radius"] = a / math.sqrt(v["alpha"])
     e["relaxation_time"] = e["rho_p"] * d_p * d_p / (18 * v["mu"])
     # contact is detected at the steps: a particle must not step over a touch of the fibre
-    e["dem_dt"] = min(a / v["U"] / v["steps_per_radius"], STEP_IN_RADII * r_p / (2 * v["U"]))
+    sample_dt = a / v["U"] / v["steps_per_radius"]
+    e["dem_dt"] = min(sample_dt, STEP_IN_RADII * r_p / (2 * v["U"]))
+    # the fluid is sampled every a/(steps_per_radius U): small particles, whose touch needs
+    # shorter DEM steps, take several per sample
+    e["coupling_interval"] = v["coupling_interval"] or max(1, math.floor(sample_dt / e["dem_dt"] * (1 + 1e-9)))
     e["reynolds_number"] = v["rho_f"] * v["U"] * d_f / v["mu"]
     span = 0.5 * e["cell_side"] if v["flow"] == "solved" else e["kuwabara_radius"]
     if a + 2 * r_p >= span:

@@ -118,7 +118,7 @@ Foam::couplingHook::couplingHook
     reduce(scene.particleVolume, sumOp<scalar>());
     scene.minCellSize = gMin(Foam::cbrt(mesh.V().field()));
     scene.domainVolume = gSum(mesh.V().field());
-    scene.maxFluidSpeed = max(gMax(mag(U.primitiveField())), SMALL);
+    scene.maxSpeedPerCellSize = gMax(mag(U.primitiveField())/Foam::cbrt(mesh.V().field()));
     scene.couplingInterval = interval;
     scene.darcyModel = darcy.active();
     Filtration::PlanSettings plan;
