@@ -191,7 +191,13 @@ void Coupler::feedback()
     SourceItem item{cell, 3.0 * M_PI * settings_.mu * d * dragCorrection(settings_.law, Re),
                     {u[0], u[1], u[2]}, {J[0] / interval, J[1] / interval, J[2] / interval}};
     for (int k = 0; k < 3; ++k) lastFluidForce_[k] -= item.D[k];
-    if (settings_.momentumFeedback) items[owner].push_back(item);
+    // with a deposit field, the resistance of immobilised particles is the Darcy term's
+    const bool inDeposit = settings_.deposit && dem_.state(i) == IMMOBILISED;
+    if (inDeposit) {
+      for (int k = 0; k < 3; ++k) lastFluidForce_[k] += item.D[k];
+    } else if (settings_.momentumFeedback) {
+      items[owner].push_back(item);
+    }
     if (settings_.deposit && dem_.state(i) == IMMOBILISED) {
       const double r = dem_.radius(i);
       for (int rk : ranksHolding({x[0] - r, x[1] - r, x[2] - r}, {x[0] + r, x[1] + r, x[2] + r}))

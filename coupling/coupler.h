@@ -12,7 +12,9 @@
      advance():   N DEM steps (the drag fix integrates the stiff drag exactly each step)
      feedback():  momentum source from the drag impulse the particles actually received over the
                   interval, sent to the cell where the particle was sampled (the phases exchange
-                  exactly opposite momentum), split implicit/explicit with the law's coefficient;
+                  exactly opposite momentum), split implicit/explicit with the law's coefficient
+                  (immobilised particles are left out when a deposit field carries their
+                  resistance as Darcy drag);
                   deposit field from the immobilised particles, computed by every rank whose
                   part the particle overlaps.
 */

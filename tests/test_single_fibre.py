@@ -108,3 +108,15 @@ def test_solved_inertial_capture_converges_over_resolution(tmp_path, check, stk)
     print(f"Stk {stk}: solved {runs}, kuwabara {kuwabara['efficiency']:.5f}, "
           f"reference {references.inertial_efficiency(0.1, 0.1, stk):.5f}")
     check(f"solved E, resolution 16 vs 32, Stk {stk}", runs[32], runs[16], abs(runs[8] - runs[16]))
+
+
+@pytest.mark.e2e
+@pytest.mark.mpi
+@pytest.mark.parametrize("flow", ["solved", "kuwabara"])
+def test_two_ranks_capture_the_same_particles(tmp_path, check, flow):
+    """2 ranks (OpenFOAM and LIGGGHTS split the domain their own ways): the same stratified
+    release gives the same captured count as 1 rank; tracking differs only by round-off."""
+    one = run_case("singleFibre", tmp_path / "one", f"flow={flow}")
+    two = run_case("singleFibre", tmp_path / "two", f"flow={flow}", np=2)
+    check(f"captured, {flow}, 2 ranks vs 1", one["captured"], two["captured"], 1)
+    check_conservation(check, two)

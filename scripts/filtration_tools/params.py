@@ -21,7 +21,7 @@ class Param:
     hi: Optional[float] = None
     lo_open: bool = False
     hi_open: bool = False
-    choices: tuple = ()               # the valid words of a text parameter
+    choices: tuple = ()               # the valid words of a text parameter (empty: any text)
 
     @property
     def kind(self):
@@ -29,7 +29,7 @@ class Param:
 
     def parse(self, text):
         if self.kind is str:
-            if text not in self.choices:
+            if self.choices and text not in self.choices:
                 raise UsageError(f"parameter '{self.name}': '{text}' is not one of {', '.join(self.choices)}")
             return text
         try:

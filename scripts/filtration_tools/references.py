@@ -179,6 +179,12 @@ def stechkina_impaction(alpha, R, stk):
     return stk * J / (2.0 * kuwabara_factor(alpha) ** 2)
 
 
+def blow_off_velocity(sticking_force, mu, particle_diameter, angle):
+    """Flow at which a deposit at `angle` [rad] from a fibre's upstream stagnation line is blown
+    off: the tangential part of its Stokes drag, 3 pi mu d U sin(angle), reaches F_stick."""
+    return sticking_force / (3.0 * math.pi * mu * particle_diameter * math.sin(angle))
+
+
 def stokes_number(rho_p, d_p, U, mu, d_f):
     """Stk = rho_p d_p^2 U / (18 mu d_f)."""
     return rho_p * d_p * d_p * U / (18.0 * mu * d_f)

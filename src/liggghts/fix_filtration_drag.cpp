@@ -1,4 +1,5 @@
 #include "fix_filtration_drag.h"
+#include "particle_state.h"
 
 #include <mpi.h>
 #include <cmath>
@@ -24,7 +25,8 @@ constexpr const char *FLUID_FORCE = "filtrationFluidForce";
 
 FixFiltrationDrag::FixFiltrationDrag(LAMMPS *lmp, int narg, char **arg)
   : Fix(lmp, narg, arg), law(Filtration::DragLaw::stokes), mu(-1.0), rho_f(-1.0), coupled(false),
-    fluidVelocity(NULL), dragImpulse(NULL), fluidForce(NULL), drag(NULL), nmax(0), maxRe(0.0)
+    fluidVelocity(NULL), dragImpulse(NULL), fluidForce(NULL), state(NULL), dragCoefficient(NULL), drag(NULL),
+    nmax(0), maxRe(0.0)
 {
   const char *usage = "fix filtration/drag law NAME mu MU rho_f RHO flow uniform UX UY UZ|coupled [buoyancy GX GY GZ]";
   u_uniform[0] = u_uniform[1] = u_uniform[2] = 0.0;
@@ -70,6 +72,14 @@ FixFiltrationDrag::~FixFiltrationDrag()
 
 void FixFiltrationDrag::post_create()
 {
+  // per-particle drag coefficient beta [kg/s] of the last evaluation, for fix filtration/state
+  {
+    const char *fixarg[] = {Filtration::DRAG_COEFFICIENT_PROPERTY, "all", "property/atom",
+                            Filtration::DRAG_COEFFICIENT_PROPERTY, "scalar", "yes", "no", "no", "0"};
+    if (!modify->find_fix_property(Filtration::DRAG_COEFFICIENT_PROPERTY, "property/atom", "scalar", 0, 0, style,
+                                   false))
+      dragCoefficient = modify->add_fix_property_atom(9, const_cast<char **>(fixarg), style);
+  }
   if (!coupled) return;
   // per-particle coupling data; property/atom values migrate with their particles between ranks
   auto vectorProperty = [&](const char *name, int n, const char *initial) {
@@ -98,6 +108,11 @@ void FixFiltrationDrag::init()
     if (std::strcmp(modify->fix[i]->style, "filtration/state") == 0)
       error->all(FLERR, "fix filtration/drag must be defined before fix filtration/state");
   }
+  // immobilised particles (fix filtration/state) feel the steady drag, see halfStep
+  state = static_cast<FixPropertyAtom *>(
+      modify->find_fix_property(Filtration::STATE_PROPERTY, "property/atom", "scalar", 0, 0, style, false));
+  dragCoefficient = static_cast<FixPropertyAtom *>(modify->find_fix_property(
+      Filtration::DRAG_COEFFICIENT_PROPERTY, "property/atom", "scalar", 0, 0, style, false));
 }
 
 void FixFiltrationDrag::setup(int)
@@ -141,11 +156,17 @@ void FixFiltrationDrag::halfStep(bool subtract_previous)
     const double beta = 3.0 * M_PI * mu * d * Filtration::dragCorrection(law, Re);
     const double volume = M_PI / 6.0 * d * d * d;
     const double *Fp = coupled ? fluidForce->array_atom[i] : NULL;   // auxiliary-point pressure force
+    const bool held = state && state->vector_atom[i] == Filtration::IMMOBILISED;
+    if (dragCoefficient) dragCoefficient->vector_atom[i] = beta;
     for (int k = 0; k < 3; ++k) {
       // forces this fix adds besides drag: buoyancy and the coupling layer's fluid force
       const double Fextra = -rho_f * volume * g_buoyancy[k] + (Fp ? Fp[k] : 0.0);
       double Fdrag = 0.0;
-      if (beta > 0.0) {
+      if (held) {
+        // held in place: the fluid force is the steady drag (the exponential update is for a
+        // particle free to relax; held, it would be limited to m u/h and underrate blow-off)
+        Fdrag = beta * rel[k];
+      } else if (beta > 0.0) {
         const double tau = m / beta;
         const double a_other = (Fo[k] + Fextra) / m;
         const double Ue = uf[k] + tau * a_other;
@@ -168,6 +189,15 @@ void FixFiltrationDrag::pre_final_integrate()
 void FixFiltrationDrag::pre_initial_integrate()
 {
   halfStep(true);
+}
+
+int FixFiltrationDrag::modify_param(int narg, char **arg)
+{
+  if (narg < 1 || strcmp(arg[0], "velocity") != 0) return 0;
+  if (coupled) error->all(FLERR, "fix_modify filtration/drag velocity: only for flow uniform");
+  if (narg < 4) error->all(FLERR, "fix_modify filtration/drag velocity needs UX UY UZ");
+  for (int k = 0; k < 3; ++k) u_uniform[k] = force->numeric(FLERR, arg[1 + k]);
+  return 4;
 }
 
 double FixFiltrationDrag::compute_vector(int)

@@ -18,6 +18,9 @@
    large particles) is added as a constant force and counted among the step's other forces. Define this fix before fix filtration/state (the state fix must see the
    drag to decide glide and blow-off); the fix checks it.
    Example: fix drag all filtration/drag law stokes mu 0.05 rho_f 850 flow uniform 1e-3 0 0 buoyancy 0 -9.81 0
+   fix_modify drag velocity UX UY UZ sets a new uniform flow between runs.
+   An immobilised particle (fix filtration/state) is held at rest; it feels the steady drag
+   3 pi mu d phi (u_f - u_p), which is what its sticking barrier must hold (blow-off).
 */
 #ifndef FILTRATION_FIX_DRAG_H
 #define FILTRATION_FIX_DRAG_H
@@ -39,6 +42,8 @@ public:
   void pre_final_integrate();
   void pre_initial_integrate();
   double compute_vector(int n);
+  //- fix_modify ID velocity UX UY UZ: a new uniform flow (a flow raised step by step)
+  int modify_param(int narg, char **arg);
 
 private:
   Filtration::DragLaw law;
@@ -48,6 +53,8 @@ private:
   class FixPropertyAtom *fluidVelocity;
   class FixPropertyAtom *dragImpulse;   // coupled: drag impulse accumulated for the coupling layer
   class FixPropertyAtom *fluidForce;    // coupled: other fluid force (auxiliary-point pressure)
+  class FixPropertyAtom *state;         // fix filtration/state's particle state, if defined
+  class FixPropertyAtom *dragCoefficient;   // beta per particle, for the state fix's glide friction
   double **drag;          // force this fix added in the last half step, per local atom
   int nmax;
   double maxRe;           // largest particle Reynolds number of the last evaluation

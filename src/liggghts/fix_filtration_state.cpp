@@ -50,6 +50,12 @@ void FixFiltrationState::post_create()
   contact = property(CONTACT_PROPERTY, "vector", C_SIZE);
 }
 
+void FixFiltrationState::init()
+{
+  dragCoefficient = static_cast<FixPropertyAtom *>(
+      modify->find_fix_property(DRAG_COEFFICIENT_PROPERTY, "property/atom", "scalar", 0, 0, style, false));
+}
+
 int FixFiltrationState::setmask()
 {
   return PRE_INITIAL_INTEGRATE | POST_INTEGRATE | PRE_FINAL_INTEGRATE;
@@ -111,8 +117,14 @@ void FixFiltrationState::applyFibreContact(int i)
   // kinetic friction -eta N w/|w| opposes it (taking w rather than u_t keeps a large tangential
   // push, e.g. an impact, from making friction reverse the glide); when the friction impulse of
   // the step would stop the glide, the particle is immobilised (Eq. 18).
-  const double Ff = rec[C_ETA] * N;
+  // With drag (fix filtration/drag), friction slows a glide only by what the drag does not
+  // give back within the step: tau (1 - exp(-dt/tau)) eta N / m instead of dt eta N / m, so a
+  // stiff particle (tau << dt) keeps gliding exactly when its drag beats friction.
   const double dt_m = update->dt / atom->rmass[i];
+  const double beta = dragCoefficient ? dragCoefficient->vector_atom[i] : 0.0;
+  const double tau = beta > 0.0 ? atom->rmass[i] / beta : 0.0;
+  const double relax = tau > 0.0 ? -std::expm1(-update->dt / tau) * tau / update->dt : 1.0;
+  const double Ff = rec[C_ETA] * N * relax;
   double w[3];
   for (int k = 0; k < 3; ++k) w[k] = vt[k] + dt_m * Ft[k];
   const double w_mag = std::sqrt(dot(w, w));

@@ -27,6 +27,7 @@ public:
   FixFiltrationState(class LAMMPS *lmp, int narg, char **arg);
   void post_create();
   int setmask();
+  void init();
   void pre_initial_integrate();
   void post_integrate();
   void pre_final_integrate();
@@ -34,6 +35,7 @@ public:
 
 private:
   class FixPropertyAtom *state, *capturedBy, *contact;
+  class FixPropertyAtom *dragCoefficient = nullptr;   // fix filtration/drag's beta, if any
   class FixPropertyAtom *property(const char *name, const char *kind, int ncomponents);
   void hold(int i);
   void applyFibreContact(int i);

@@ -1,5 +1,6 @@
 """Scene registry: each module defines one Case; `run` looks cases up here by name."""
 from ..params import UsageError
+from .blow_off import CASE as BLOW_OFF
 from .channel import CASE as CHANNEL
 from .channel_fibre import CASE as CHANNEL_FIBRE
 from .channel_particles import CASE as CHANNEL_PARTICLES
@@ -7,7 +8,7 @@ from .darcy_block import CASE as DARCY_BLOCK
 from .fibre_cell import CASE as FIBRE_CELL
 from .single_fibre import CASE as SINGLE_FIBRE
 
-CASES = {c.name: c for c in (CHANNEL, CHANNEL_FIBRE, CHANNEL_PARTICLES, DARCY_BLOCK, FIBRE_CELL,
+CASES = {c.name: c for c in (BLOW_OFF, CHANNEL, CHANNEL_FIBRE, CHANNEL_PARTICLES, DARCY_BLOCK, FIBRE_CELL,
                                      SINGLE_FIBRE)}
 
 
