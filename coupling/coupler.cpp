@@ -1,5 +1,6 @@
 #include "coupler.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include "core/momentum_exchange.h"
@@ -118,6 +119,7 @@ void Coupler::exchange()
   for (int i = 0; i < n; ++i) {
     const double r = dem_.radius(i);
     if (centre[i].rank < 0 || 2.0 * r <= settings_.apThreshold * centre[i].cellSize) continue;
+    if (settings_.deposit && dem_.state(i) == IMMOBILISED) continue;   // a deposit: its resistance is Darcy's
     firstPoint[i] = static_cast<int>(points.size());
     for (int m = 0; m < M; ++m) {
       const Vec3 &nm = apNormals_[m];
@@ -199,9 +201,11 @@ void Coupler::feedback()
       items[owner].push_back(item);
     }
     if (settings_.deposit && dem_.state(i) == IMMOBILISED) {
+      // a deposit across a periodic side fills the cells on the other side too
       const double r = dem_.radius(i);
-      for (int rk : ranksHolding({x[0] - r, x[1] - r, x[2] - r}, {x[0] + r, x[1] + r, x[2] + r}))
-        spheres[rk].push_back({{x[0], x[1], x[2]}, r});
+      for (const Vec3 &y : dem_.periodicImages(x, r))
+        for (int rk : ranksHolding({y[0] - r, y[1] - r, y[2] - r}, {y[0] + r, y[1] + r, y[2] + r}))
+          spheres[rk].push_back({{y[0], y[1], y[2]}, r});
     }
   }
   if (settings_.momentumFeedback) {                 // the same on every rank
@@ -213,11 +217,22 @@ void Coupler::feedback()
     addParticleMomentumSource(fluid_, drag);
   }
   const std::vector<StuckSphere> stuck = exchangeWithRanks(comm_, spheres);
-  if (settings_.deposit) {
-    std::vector<Sphere> local;
-    for (const StuckSphere &s : stuck) local.push_back({{s.x[0], s.x[1], s.x[2]}, s.r});
-    for (const auto &c : depositCells(fluid_, local, settings_.depositMode)) fluid_.setDeposit(c.first, c.second);
+  if (!settings_.deposit) return;
+  // rebuilt only when the deposits changed (a sum over them, the same on every rank)
+  double mark[5] = {0, 0, 0, 0, 0}, all[5];
+  for (const StuckSphere &s : stuck) {
+    mark[0] += 1;
+    for (int k = 0; k < 3; ++k) mark[1 + k] += s.x[k] * (1 + 1e-3 * mark[0]);
+    mark[4] += s.r;
   }
+  MPI_Allreduce(mark, all, 5, MPI_DOUBLE, MPI_SUM, comm_);
+  if (std::equal(all, all + 5, depositMark_)) return;
+  std::copy(all, all + 5, depositMark_);
+  std::vector<Sphere> local;
+  for (const StuckSphere &s : stuck) local.push_back({{s.x[0], s.x[1], s.x[2]}, s.r});
+  fluid_.clearDeposit();
+  for (const auto &c : depositCells(fluid_, local, settings_.depositMode)) fluid_.setDeposit(c.first, c.second);
+  fluid_.finishDeposit();
 }
 
 }  // namespace Filtration

@@ -87,6 +87,26 @@ double DemHost::radius(int i) const { return lmp_->atom->radius[i]; }
 double DemHost::mass(int i) const { return lmp_->atom->rmass[i]; }
 double DemHost::timestep() const { return lmp_->update->dt; }
 
+std::vector<Vec3> DemHost::periodicImages(const Vec3 &x, double r) const
+{
+  const LAMMPS_NS::Domain *d = lmp_->domain;
+  const int periodic[3] = {d->xperiodic, d->yperiodic, d->zperiodic};
+  std::vector<Vec3> images = {x};
+  for (int k = 0; k < 3; ++k) {
+    if (!periodic[k]) continue;
+    const double L = d->boxhi[k] - d->boxlo[k];
+    const size_t n = images.size();
+    for (size_t j = 0; j < n; ++j) {
+      Vec3 y = images[j];
+      if (y[k] - r < d->boxlo[k]) y[k] += L;
+      else if (y[k] + r > d->boxhi[k]) y[k] -= L;
+      else continue;
+      images.push_back(y);
+    }
+  }
+  return images;
+}
+
 void DemHost::bindProperties()
 {
   state_ = property(STATE_PROPERTY, 1);

@@ -52,6 +52,8 @@ public:
   void setSampleOwner(int i, int rank, long cell);
   void sampleOwner(int i, int &rank, long &cell) const;
   double timestep() const;
+  //- x and its periodic images (across each periodic side of the DEM box within r of it)
+  std::vector<Vec3> periodicImages(const Vec3 &x, double r) const;
   void run(long steps);
   //- Remove particles by tag (all ranks call it); returns how many were removed in all.
   long remove(const std::vector<long> &tags);

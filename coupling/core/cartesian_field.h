@@ -64,6 +64,7 @@ public:
     std::fill(F_.begin(), F_.end(), Vec3{0, 0, 0});
   }
   void setDeposit(long c, double value) override { deposit_[c] = value; }
+  void clearDeposit() override { std::fill(deposit_.begin(), deposit_.end(), 0.0); }
 
   std::vector<long> cellsInBox(const Vec3 &lo, const Vec3 &hi) const override
   {

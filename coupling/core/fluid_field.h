@@ -38,8 +38,12 @@ public:
   //- Momentum source of the particles in a cell: -Ksp U + F (kinematic), accumulated.
   virtual void addMomentumSource(long cell, double Ksp, const Vec3 &F) = 0;
   virtual void clearMomentumSource() = 0;
-  //- Deposit (depot or solid fraction) of a cell, replaced.
+  //- The deposit field (depot or solid fraction), rebuilt from scratch each time it changes:
+  //  clearDeposit(), setDeposit(cell, value) for each deposit cell, then finishDeposit() (where
+  //  an adapter may smooth the field before the solver sees it).
+  virtual void clearDeposit() = 0;
   virtual void setDeposit(long cell, double value) = 0;
+  virtual void finishDeposit() {}
 };
 
 }  // namespace Filtration

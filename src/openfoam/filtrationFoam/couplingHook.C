@@ -148,9 +148,16 @@ Foam::couplingHook::couplingHook
     );
     Info<< "fluid at the particles: " << foamFluidField::interpolationNames[interpolation] << " interpolation"
         << endl;
+    const scalar depositSmoothing = dict.getOrDefault<scalar>("depositSmoothing", 0);
+    if (depositSmoothing < 0)
+    {
+        FatalIOErrorInFunction(dict) << "depositSmoothing (" << depositSmoothing << " m) must be >= 0"
+            << exit(FatalIOError);
+    }
     fluid_.reset(new foamFluidField
     (
-        U, p, rho.value(), particleKsp, particleForce, darcy.active() ? &darcy.field() : nullptr, interpolation
+        U, p, rho.value(), particleKsp, particleForce, darcy.active() ? &darcy.field() : nullptr, interpolation,
+        depositSmoothing
     ));
     coupler_.reset(new Filtration::Coupler(*dem_, *fluid_, settings));
 }

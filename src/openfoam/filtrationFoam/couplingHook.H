@@ -16,6 +16,7 @@ Description
         momentumFeedback      auto;         // auto | on | off
         auxiliaryPoints       auto;         // auto (large particles) | off
         deposit               paper;        // paper | continuous | none
+        depositSmoothing      0;            // [m] smoothing length of the deposit field (0: none)
         interpolation         cellGradient; // cellGradient | cellPoint (foamFluidField.H)
         // optional
         flow                  solved;       // solved | frozen (one-way through a steady flow)

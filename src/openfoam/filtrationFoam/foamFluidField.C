@@ -15,10 +15,11 @@ Foam::foamFluidField::foamFluidField
 (
     const volVectorField& U, const volScalarField& p, scalar rho,
     volScalarField& Ksp, volVectorField& F, volScalarField* deposit,
-    interpolationType interpolation
+    interpolationType interpolation, scalar depositSmoothing
 )
 :
     mesh_(U.mesh()), U_(U), p_(p), rho_(rho), Ksp_(Ksp), F_(F), deposit_(deposit),
+    depositSmoothing_(depositSmoothing), rawDeposit_(mesh_.nCells(), 0),
     interpolation_(interpolation), cellSize_(Foam::cbrt(mesh_.V().field())), wallFace_(mesh_.nCells(), -1)
 {
     // cells on a resting no-slip wall: their nearest such wall face
@@ -181,7 +182,39 @@ void Foam::foamFluidField::clearMomentumSource()
     F_ = dimensionedVector(F_.dimensions(), Zero);
 }
 
+void Foam::foamFluidField::clearDeposit()
+{
+    rawDeposit_ = 0;
+}
+
 void Foam::foamFluidField::setDeposit(long cell, double value)
 {
-    if (deposit_) (*deposit_)[cell] = value;
+    rawDeposit_[cell] = value;
+}
+
+void Foam::foamFluidField::finishDeposit()
+{
+    if (!deposit_) return;
+    volScalarField& f = *deposit_;
+    if (depositSmoothing_ <= 0)
+    {
+        f.primitiveFieldRef() = rawDeposit_;
+        f.correctBoundaryConditions();
+        return;
+    }
+    volScalarField::Internal raw
+    (
+        IOobject("rawDeposit", mesh_.time().timeName(), mesh_), mesh_, dimensionedScalar(f.dimensions(), Zero)
+    );
+    raw.field() = rawDeposit_;
+    fvScalarMatrix smoothing
+    (
+        fvm::Sp(dimensionedScalar("one", dimless, 1.0), f)
+      - fvm::laplacian(dimensionedScalar("l2", dimArea, sqr(depositSmoothing_)), f)
+     ==
+        raw
+    );
+    smoothing.solve();
+    f.primitiveFieldRef() = max(f.primitiveField(), scalar(0));
+    f.correctBoundaryConditions();
 }

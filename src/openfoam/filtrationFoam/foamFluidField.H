@@ -39,6 +39,8 @@ class foamFluidField : public Filtration::FluidField
     volScalarField& Ksp_;
     volVectorField& F_;
     volScalarField* deposit_;
+    scalar depositSmoothing_;     // smoothing length of the deposit field [m], 0: none
+    scalarField rawDeposit_;      // the deposit cells as set, before smoothing
 public:
     enum class interpolationType { cellPoint, cellGradient, streamFunction };
     static const Enum<interpolationType> interpolationNames;
@@ -62,7 +64,7 @@ public:
     (
         const volVectorField& U, const volScalarField& p, scalar rho,
         volScalarField& Ksp, volVectorField& F, volScalarField* deposit,
-        interpolationType interpolation
+        interpolationType interpolation, scalar depositSmoothing = 0
     );
 
     //- Interpolate from the current fields (call once per coupling interval)
@@ -81,7 +83,12 @@ public:
     double sphereOverlapFraction(long cell, const Filtration::Vec3& c, double r) const override;
     void addMomentumSource(long cell, double Ksp, const Filtration::Vec3& F) override;
     void clearMomentumSource() override;
+    void clearDeposit() override;
     void setDeposit(long cell, double value) override;
+    //- With depositSmoothing l: the field solves (1 - l^2 laplacian) f = raw deposits (volume
+    //  conserving; a deposit resolved at the particle scale is spread over the cells around it,
+    //  as cell-sized particles otherwise leave flow paths of empty cells through a dense layer)
+    void finishDeposit() override;
 };
 
 }

@@ -1,0 +1,105 @@
+"""depositLayer: flow through a layer of deposited particles (a filter cake) at a fixed flow rate.
+
+A column [0, 3 L] x [0, W]^2, periodic across, inlet velocity U. `n` immobilised particles of
+diameter d lie at random in the middle third (a layer of thickness L and solid fraction
+phi = n pi d^3 / (6 L W^2)). Coupled to filtrationFoam with `deposit continuous`: each particle's
+sphere-cell overlap (periodic images included) makes the cells' solid fraction, whose
+Kozeny-Carman resistance (darcy kozenyCarman) carries the layer's drag; deposited particles are
+left out of the momentum feedback, so nothing is counted twice. Reference:
+    dp = 180 mu phi^2 U L / ((1 - phi)^3 d^2)        (references.kozeny_carman_permeability)
+The cake regime: at fixed phi the pressure drop grows linearly with the deposited mass (L).
+"""
+import random
+from pathlib import Path
+
+from .. import references
+from ..params import Param, UsageError, positive
+from .base import Case
+from .channel_fibre import next_prime
+from .flow_common import FLUID, SOLVER, flow_outputs, solver_parameters
+from .foam import prepare_case, read_pressure_drop, run_app, run_solver
+
+PARAMETERS = [
+    positive("particle_diameter", 3.0e-5, "m", "deposit particle diameter d"),
+    Param("solid_fraction", 0.3, "1", "solid fraction of the layer", lo=0.0, hi=0.6, lo_open=True),
+    Param("layer_cells", 12, "1", "layer thickness L in cells", lo=1),
+    Param("width_cells", 12, "1", "column width W in cells", lo=2),
+    positive("cell_size", 2.0e-5, "m", "cell size (cubic cells)"),
+    positive("U", 1.0e-4, "m/s", "inlet (superficial) velocity"),
+    Param("smoothing", 1.0, "1", "deposit smoothing length in particle diameters (0: none)", lo=0.0),
+    *FLUID,
+    Param("seed", 1, "1", "particle positions", lo=0),
+    *SOLVER,
+]
+
+
+def derive(v):
+    e = dict(v)
+    h = v["cell_size"]
+    L, W, d = v["layer_cells"] * h, v["width_cells"] * h, v["particle_diameter"]
+    if d >= W / 2:
+        raise UsageError("particle_diameter must stay below half the column width (width_cells x cell_size)")
+    e.update(layer_thickness=L, width=W, length=3 * L)
+    e["n_particles"] = max(1, round(v["solid_fraction"] * L * W * W / (3.141592653589793 / 6 * d ** 3)))
+    e["layer_solid_fraction"] = e["n_particles"] * 3.141592653589793 / 6 * d ** 3 / (L * W * W)
+    e["deposited_mass_per_area"] = e["layer_solid_fraction"] * L    # x rho_p: solid volume per area [m]
+    e.update(time_stepping(e))
+    return e
+
+
+def time_stepping(e):
+    """The porous solver's pseudo-time step, at most 0.4 cells of flow per step: each step is a
+    coupling interval, and the coupling refuses a particle CFL above 0.5."""
+    params = solver_parameters(e, 3 * e["layer_thickness"])
+    dt = min(params["deltaT"], 0.4 * e["cell_size"] / e["U"])
+    params.update(deltaT=dt, endTime=dt * e["max_steps"])
+    return params
+
+
+DECK = """atom_style granular
+atom_modify map array sort 0 0.0
+boundary f p p
+newton off
+communicate single vel yes
+units si
+region domain block 0 {Lx!r} 0 {W!r} 0 {W!r} units box
+create_box 1 domain
+neighbor {r!r} bin
+pair_style none
+fix drag all filtration/drag law stokes mu {mu!r} rho_f {rho_f!r} flow coupled
+fix state all filtration/state
+include {atoms}
+set type 1 diameter {d!r} density 2500
+run 0
+set type 1 property/atom filtrationState 2
+fix integrate all nve/sphere
+timestep {dt!r}
+thermo_modify lost ignore norm no
+"""
+
+
+def execute(e, out_dir, launch):
+    h, L, W, d = e["cell_size"], e["layer_thickness"], e["width"], e["particle_diameter"]
+    params = time_stepping(e)
+    case = prepare_case("depositLayer", out_dir, {
+        **params, "L": 3 * L, "W": W, "nx": 3 * e["layer_cells"], "ny": e["width_cells"], "U": e["U"],
+        "particleDiameter": d, "np": launch.np, "decomposition": (launch.np, 1, 1),
+        "deck": f'"{Path(out_dir) / "case" / "in.depositLayer"}"', "depositSmoothing": e["smoothing"] * d})
+    rng = random.Random(next_prime(10007 + e["seed"]))
+    atoms = Path(case) / "particles.lmp"
+    atoms.write_text("".join(f"create_atoms 1 single {rng.uniform(L, 2 * L)!r} {rng.uniform(0, W)!r} "
+                             f"{rng.uniform(0, W)!r} units box\n" for _ in range(e["n_particles"])))
+    deck = Path(case) / "in.depositLayer"
+    deck.write_text(DECK.format(Lx=3 * L, W=W, r=0.5 * d, mu=e["mu"], rho_f=e["rho_f"], atoms=atoms, d=d,
+                                dt=params["deltaT"]))
+    run_app(case, "blockMesh")
+    run_solver(case, launch)
+    k = references.kozeny_carman_permeability(d, e["layer_solid_fraction"])
+    out = flow_outputs(read_pressure_drop(case), references.darcy_pressure_drop(e["mu"], e["U"], L, k))
+    out.update(n_particles=e["n_particles"], layer_solid_fraction=e["layer_solid_fraction"],
+               deposited_volume_per_area=e["deposited_mass_per_area"])
+    return out
+
+
+CASE = Case("depositLayer", "flow through a layer of deposited particles vs Kozeny-Carman (coupled, deposit field)",
+            PARAMETERS, derive, execute)
