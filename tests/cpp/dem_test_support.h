@@ -3,6 +3,8 @@
 #define FILTRATION_DEM_TEST_SUPPORT_H
 
 #include <string>
+#include "cartesian_field.h"
+#include "coupler.h"
 #include "dem_host.h"
 
 namespace FiltrationTest {
@@ -27,6 +29,24 @@ inline void coupledDrag(Filtration::DemHost &dem, double mu, double rho_f, doubl
               std::to_string(rho_f) + " flow coupled");
   dem.command("fix integrate all nve/sphere");
   dem.command("timestep " + std::to_string(dt));
+}
+
+//- Fluid at rest with the linear pressure 2e5 Pa + G.x on the grid [lo, hi] of n cells.
+inline Filtration::CartesianField quiescentLinearPressure(const Filtration::Vec3 &lo, const Filtration::Vec3 &hi,
+                                                          const std::array<int, 3> &n, double rho_f,
+                                                          const Filtration::Vec3 &G)
+{
+  return Filtration::CartesianField(lo, hi, n, rho_f, [](const Filtration::Vec3 &) { return Filtration::Vec3{0, 0, 0}; },
+                                    [G](const Filtration::Vec3 &x) { return 2e5 + G[0] * x[0] + G[1] * x[1] + G[2] * x[2]; });
+}
+
+//- Stokes drag, mu, steps DEM steps per coupling interval, everything else the defaults.
+inline Filtration::CouplingSettings stokesCoupling(double mu, long steps)
+{
+  Filtration::CouplingSettings settings;
+  settings.mu = mu;
+  settings.demStepsPerInterval = steps;
+  return settings;
 }
 
 }  // namespace FiltrationTest

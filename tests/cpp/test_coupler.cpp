@@ -87,12 +87,8 @@ TEST(Coupler, AuxiliaryPointsPressureForceOnLargeParticles)
         "set atom 2 diameter " + std::to_string(small) + " density " + std::to_string(rho_p)})
     dem.command(line);
   FiltrationTest::coupledDrag(dem, mu, rho_f, dt);
-  CartesianField fluid({0, 0, 0}, {1e-3, 1e-3, 1e-3}, {10, 10, 10}, rho_f, [](const Vec3 &) { return Vec3{0, 0, 0}; },
-                       [G](const Vec3 &x) { return 2e5 + G[0] * x[0] + G[1] * x[1] + G[2] * x[2]; });
-  CouplingSettings settings;
-  settings.mu = mu;
-  settings.demStepsPerInterval = 5;
-  Coupler coupler(dem, fluid, settings);
+  CartesianField fluid = FiltrationTest::quiescentLinearPressure({0, 0, 0}, {1e-3, 1e-3, 1e-3}, {10, 10, 10}, rho_f, G);
+  Coupler coupler(dem, fluid, FiltrationTest::stokesCoupling(mu, 5));
   for (int interval = 0; interval < 4; ++interval) {
     coupler.exchange();
     EXPECT_EQ(coupler.withAuxiliaryPoints(), 1);

@@ -95,12 +95,8 @@ TEST(CouplerMpi, AuxiliaryPointsAcrossTheRankBoundary)
   dem.command("set atom 1 diameter " + std::to_string(big) + " density " + std::to_string(rho_p));
   FiltrationTest::coupledDrag(dem, mu, rho_f, dt);
   const double x0 = rank * 5e-4;
-  CartesianField fluid({x0, 0, 0}, {x0 + 5e-4, 1e-3, 1e-3}, {4, 8, 8}, rho_f, [](const Vec3 &) { return Vec3{0, 0, 0}; },
-                       [G](const Vec3 &x) { return 2e5 + G[0] * x[0] + G[1] * x[1] + G[2] * x[2]; });
-  CouplingSettings settings;
-  settings.mu = mu;
-  settings.demStepsPerInterval = 5;
-  Coupler coupler(dem, fluid, settings);
+  CartesianField fluid = FiltrationTest::quiescentLinearPressure({x0, 0, 0}, {x0 + 5e-4, 1e-3, 1e-3}, {4, 8, 8}, rho_f, G);
+  Coupler coupler(dem, fluid, FiltrationTest::stokesCoupling(mu, 5));
   for (int interval = 0; interval < 4; ++interval) {
     coupler.exchange();
     long with = coupler.withAuxiliaryPoints(), withAll = 0;
