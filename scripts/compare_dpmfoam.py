@@ -20,6 +20,7 @@ above the critical one.
 import argparse
 import json
 import math
+import os
 import re
 import shutil
 import subprocess
@@ -30,9 +31,8 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from filtration_tools import cases  # noqa: E402
 from filtration_tools.cases.base import Launch  # noqa: E402
-from filtration_tools.cases.foam import (FOAM_RUN_ENV, latest_time, read_patch_faces, read_patch_field,  # noqa: E402
-                                         run_app)
-from filtration_tools.cases.single_fibre import kuwabara_release, solved_release  # noqa: E402,F401
+from filtration_tools.cases.foam import FOAM_RUN_ENV, latest_time, read_patch_faces, read_patch_field  # noqa: E402
+from filtration_tools.cases.single_fibre import solved_release  # noqa: E402
 from filtration_tools.params import resolve  # noqa: E402
 from filtration_tools.paths import RUNS  # noqa: E402
 from filtration_tools.setup_env import setup  # noqa: E402
@@ -200,7 +200,7 @@ def run_dpmfoam(case):
     log = case / "log.DPMFoam"
     with open(log, "w") as f:
         res = subprocess.run(["DPMFoam", "-case", str(case)], stdout=f, stderr=subprocess.STDOUT,
-                             env=dict(**__import__("os").environ, **FOAM_RUN_ENV))
+                             env=dict(os.environ, **FOAM_RUN_ENV))
     wall = time.perf_counter() - t0
     text = log.read_text(errors="replace")
     if res.returncode != 0:

@@ -1,7 +1,6 @@
 """What every scene provides, and the shared way to run the DEM driver under MPI."""
 import os
 import shutil
-import subprocess
 from dataclasses import dataclass
 from typing import Callable, Dict, List
 

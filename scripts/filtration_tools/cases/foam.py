@@ -7,7 +7,6 @@ launcher writes from the effective parameters, so a user can edit either.
 import os
 import re
 import shutil
-import subprocess
 from pathlib import Path
 
 from ..paths import CASES, FOAM_USER
