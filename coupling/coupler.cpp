@@ -218,16 +218,17 @@ void Coupler::feedback()
   }
   const std::vector<StuckSphere> stuck = exchangeWithRanks(comm_, spheres);
   if (!settings_.deposit) return;
-  // rebuilt only when the deposits changed (a sum over them, the same on every rank)
-  double mark[5] = {0, 0, 0, 0, 0}, all[5];
+  // rebuilt only when the deposits changed: order-independent sums over them, on every rank
+  double mark[6] = {0, 0, 0, 0, 0, 0}, all[6];
   for (const StuckSphere &s : stuck) {
     mark[0] += 1;
-    for (int k = 0; k < 3; ++k) mark[1 + k] += s.x[k] * (1 + 1e-3 * mark[0]);
+    for (int k = 0; k < 3; ++k) mark[1 + k] += s.x[k];
     mark[4] += s.r;
+    mark[5] += s.x[0] * s.x[0] + s.x[1] * s.x[1] + s.x[2] * s.x[2];
   }
-  MPI_Allreduce(mark, all, 5, MPI_DOUBLE, MPI_SUM, comm_);
-  if (std::equal(all, all + 5, depositMark_)) return;
-  std::copy(all, all + 5, depositMark_);
+  MPI_Allreduce(mark, all, 6, MPI_DOUBLE, MPI_SUM, comm_);
+  if (std::equal(all, all + 6, depositMark_)) return;
+  std::copy(all, all + 6, depositMark_);
   std::vector<Sphere> local;
   for (const StuckSphere &s : stuck) local.push_back({{s.x[0], s.x[1], s.x[2]}, s.r});
   fluid_.clearDeposit();

@@ -67,7 +67,7 @@ private:
   std::vector<Vec3> apNormals_;
   long removedOutside_ = 0, withAuxiliaryPoints_ = 0, sampledRemotely_ = 0;
   Vec3 lastFluidForce_ = {0, 0, 0};
-  double depositMark_[5] = {-1, 0, 0, 0, 0};   // what the deposit field was last built from
+  double depositMark_[6] = {-1, 0, 0, 0, 0, 0};   // what the deposit field was last built from
 
   // a fluid sample at one point (a particle centre or one of its auxiliary points)
   struct PointQuery
