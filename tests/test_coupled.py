@@ -75,3 +75,27 @@ def test_fixed_cloud_raises_channel_pressure_drop_as_brinkman(tmp_path, check, n
     series = [row[1] for row in res["coupled_pressure_drop_series"]]
     check("steady: dp change over the last 10 steps (relative)", 0.0, abs(series[-1] / series[-11] - 1), 1e-6)
     assert dp > 1.5 * res["pressure_drop_pa"], "the cloud must raise the pressure drop (feedback applied)"
+
+
+@pytest.mark.e2e
+@pytest.mark.validate
+def test_particles_larger_than_the_cells(tmp_path, check):
+    """Hard case (plugging issue): particles of 1.2e-4 m in the solved channel, 1.3x the cube root
+    of the smallest cell volume and 10x the height of the wall cells (auxiliary points on),
+    released at rest: every inserted particle is in the domain or counted as removed, no
+    velocity is NaN or beyond 3 u_max. (d_p/d_c = 4 needs a scene deeper than the channel's
+    depth L/4, which refuses such particles by name.)"""
+    res = run_case("channelParticles", tmp_path / "run", "particle_diameter=1.2e-4", "n_particles=20",
+                   "momentum_feedback=off")
+    check("particles accounted for (in domain + removed)", res["injected"],
+          res["particles_in_domain"] + res["removed_outside"], 0)
+    plan = "\n".join(res["coupling_plan"])
+    assert "auxiliary points on" in plan, plan
+    assert res["max_particle_velocity_error"] < 3.0, "no blow-up"
+
+
+@pytest.mark.e2e
+def test_particles_too_large_for_the_channel_are_refused(tmp_path):
+    from conftest import run_launcher
+    res = run_launcher("run", "channelParticles", "--out", tmp_path / "run", "--set", "particle_diameter=3.6e-4")
+    assert res.returncode == 2 and "particle_diameter" in res.stderr, res.stderr

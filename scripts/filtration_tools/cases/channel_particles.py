@@ -10,7 +10,7 @@ import math
 import re
 from pathlib import Path
 
-from ..params import Param, positive
+from ..params import Param, UsageError, positive
 from . import channel
 from .base import Case, RunFailed
 from .foam import read_pressure_drop, run_solver, set_parameters
@@ -31,6 +31,10 @@ PARAMETERS = channel.PARAMETERS + [
 
 
 def derive(v):
+    depth = v["length"] / 4                                       # the channel mesh's periodic depth
+    if v["particle_diameter"] >= min(depth, v["release_band"] * v["height"]):
+        raise UsageError(f"particle_diameter {v['particle_diameter']:g} m must be below the channel depth "
+                         f"(length/4 = {depth:g} m) and the release band (release_band x height)")
     e = channel.derive(v)
     tau = v["rho_p"] * v["particle_diameter"] ** 2 / (18 * v["mu"])
     e.update(relaxation_time=tau, coupling_interval=v["dem_dt"] * v["dem_steps"])
@@ -98,7 +102,13 @@ def particle_outputs(dump, e):
         y = float(y)
         u = 6 * U * y * (H - y) / H**2
         errors.append(math.hypot(float(vx) - u, float(vy), float(vz)) / (1.5 * U))
-    return {"particles_in_domain": len(rows), "injected": e["n_particles"],
+    # what LIGGGHTS inserted: insert/pack places fewer than asked when they do not fit
+    logs = sorted(dump.parent.glob("log.liggghts")) + sorted(dump.parent.glob("processor0/log.liggghts"))
+    inserted = re.findall(r"a total of (\d+) particle templates", logs[0].read_text()) if logs else []
+    removed = re.findall(r"(\d+) removed outside the mesh so far", (dump.parent / "log.filtrationFoam.coupled").read_text())
+    return {"particles_in_domain": len(rows), "requested": e["n_particles"],
+            "injected": int(inserted[-1]) if inserted else e["n_particles"],
+            "removed_outside": int(removed[-1]) if removed else 0,
             "max_particle_velocity_error": max(errors),
             "mean_particle_velocity_error": sum(errors) / len(errors)}
 
