@@ -32,10 +32,7 @@ TEST(Coupler, UniformFlowRelaxationConservationAndRemoval)
 
   CartesianField fluid({0, 0, 0}, {1e-3, 1e-3, 1e-3}, {8, 8, 8}, rho_f, [U](const Vec3 &) { return U; },
                        [](const Vec3 &) { return 0.0; });
-  CouplingSettings settings;
-  settings.mu = mu;
-  settings.demStepsPerInterval = 5;
-  Coupler coupler(dem, fluid, settings);
+  Coupler coupler(dem, fluid, FiltrationTest::stokesCoupling(mu, 5));
 
   Vec3 toFluid = {0, 0, 0};
   for (int interval = 0; interval < 4; ++interval) {
