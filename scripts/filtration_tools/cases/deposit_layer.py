@@ -9,6 +9,7 @@ left out of the momentum feedback, so nothing is counted twice. Reference:
     dp = 180 mu phi^2 U L / ((1 - phi)^3 d^2)        (references.kozeny_carman_permeability)
 The cake regime: at fixed phi the pressure drop grows linearly with the deposited mass (L).
 """
+import json
 import random
 from pathlib import Path
 
@@ -75,6 +76,7 @@ set type 1 property/atom filtrationState 2
 fix integrate all nve/sphere
 timestep {dt!r}
 thermo_modify lost ignore norm no
+variable deposited equal f_state[3]   # immobilised (state 2; f_ indices start at 1)
 """
 
 
@@ -96,7 +98,9 @@ def execute(e, out_dir, launch):
     run_solver(case, launch)
     k = references.kozeny_carman_permeability(d, e["layer_solid_fraction"])
     out = flow_outputs(read_pressure_drop(case), references.darcy_pressure_drop(e["mu"], e["U"], L, k))
-    out.update(n_particles=e["n_particles"], layer_solid_fraction=e["layer_solid_fraction"],
+    dem = json.loads((Path(case) / "dem.json").read_text())
+    out.update(n_particles=e["n_particles"], deposited_count=int(dem["deposited"]),
+               layer_solid_fraction=e["layer_solid_fraction"],
                deposited_volume_per_area=e["deposited_mass_per_area"])
     return out
 

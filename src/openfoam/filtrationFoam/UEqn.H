@@ -20,7 +20,7 @@ fvOptions.constrain(UEqn);
 
 if (pimple.momentumPredictor())
 {
-    solve(UEqn == -fvc::grad(p));
+    solve(UEqn == -seriesPressureGradient(p, resistance, UEqn.A()));   // pEqn.H's face-consistent gradient
 
     fvOptions.correct(U);
 }

@@ -27,6 +27,7 @@ Description
 #include "flowDriver.H"
 #include "pressureDrop.H"
 #include "couplingHook.H"
+#include "seriesPressureGradient.H"
 
 int main(int argc, char *argv[])
 {

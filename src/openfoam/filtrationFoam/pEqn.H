@@ -1,12 +1,30 @@
-// Pressure correction (PISO/PIMPLE)
-volScalarField rAU(1.0/UEqn.A());
-volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
+// Pressure correction (PISO/PIMPLE) with the face coefficient 1/interp(A) (Rhie & Chow's averaged
+// coefficients): a face between a clear and a Darcy cell then carries two half cells of resistance in
+// series, exact for 1D Darcy flow. The usual interp(rAU) is dominated by the clear side and lets the
+// flow skip half a cell of resistance at each edge of a deposit or block.
+const volScalarField A(UEqn.A());
+volScalarField rAU(1.0/A);
+const surfaceScalarField Af(fvc::interpolate(A));
+surfaceScalarField rAUf("rAUf", 1.0/Af);
+const volVectorField H(UEqn.H());
+volVectorField HbyA(constrainHbyA(rAU*H, U, p));
 surfaceScalarField phiHbyA
 (
     "phiHbyA",
-    fvc::flux(HbyA)
-  + MRF.zeroFilter(fvc::interpolate(rAU)*fvc::ddtCorr(U, phi))
+    rAUf*fvc::flux(H)
+  + MRF.zeroFilter(rAUf*fvc::ddtCorr(U, phi))
 );
+{
+    // non-coupled patches take the constrained HbyA's flux (fixed-value velocity patches)
+    const surfaceScalarField phiHbyAb(fvc::flux(HbyA));
+    forAll(phiHbyA.boundaryField(), patchi)
+    {
+        if (!phiHbyA.boundaryField()[patchi].coupled())
+        {
+            phiHbyA.boundaryFieldRef()[patchi] = phiHbyAb.boundaryField()[patchi];
+        }
+    }
+}
 
 MRF.makeRelative(phiHbyA);
 
@@ -16,12 +34,14 @@ if (p.needReference())
 }
 
 tmp<volScalarField> rAtU(rAU);
+tmp<surfaceScalarField> rAtUf(rAUf);
 
 if (pimple.consistent())
 {
     rAtU = 1.0/max(1.0/rAU - UEqn.H1(), 0.1/rAU);
-    phiHbyA += fvc::interpolate(rAtU() - rAU)*fvc::snGrad(p)*mesh.magSf();
-    HbyA -= (rAU - rAtU())*fvc::grad(p);
+    rAtUf = 1.0/fvc::interpolate(1.0/rAtU());
+    phiHbyA += (rAtUf() - rAUf)*fvc::snGrad(p)*mesh.magSf();
+    HbyA -= (rAU - rAtU())*seriesPressureGradient(p, resistance, A);
 }
 
 if (pimple.nCorrPISO() <= 1)
@@ -35,7 +55,7 @@ while (pimple.correctNonOrthogonal())
 {
     fvScalarMatrix pEqn
     (
-        fvm::laplacian(rAtU(), p) == fvc::div(phiHbyA)
+        fvm::laplacian(rAtUf(), p) == fvc::div(phiHbyA)
     );
 
     pEqn.setReference(pRefCell, pRefValue);
@@ -52,7 +72,7 @@ while (pimple.correctNonOrthogonal())
 
 p.relax();
 
-U = HbyA - rAtU*fvc::grad(p);
+U = HbyA - rAtU*seriesPressureGradient(p, resistance, A);
 U.correctBoundaryConditions();
 fvOptions.correct(U);
 
