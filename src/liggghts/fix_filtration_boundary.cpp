@@ -64,6 +64,11 @@ void FixFiltrationBoundary::pre_exchange()
   }
 }
 
+void FixFiltrationBoundary::post_run()
+{
+  pre_exchange();
+}
+
 double FixFiltrationBoundary::compute_vector(int n)
 {
   return removed[n];

@@ -3,7 +3,10 @@
    Inlet and outlet of a flow domain: particles whose centre has passed the plane DIM = LO
    (back through the inlet) or DIM = HI (out through the outlet) vanish and are counted, so no
    particle is ever silently lost. Removal happens on re-neighbouring steps (pre_exchange),
-   before LIGGGHTS would lose them at a fixed box face; place LO and HI at or inside the box.
+   before LIGGGHTS would lose them at a fixed box face, and at the end of every run (post_run,
+   as delete_atoms between runs would): a coupled fluid sampled between runs then never sees a
+   particle past the outlet (it would count it as outside its mesh, not as escaped).
+   Place LO and HI at or inside the box.
 
    Global vector (f_ID[1], f_ID[2]): cumulative count removed through LO (inlet), HI (outlet).
    Example: fix out all filtration/boundary x 0.0 2.0e-4
@@ -21,6 +24,7 @@ public:
   FixFiltrationBoundary(class LAMMPS *lmp, int narg, char **arg);
   int setmask();
   void pre_exchange();
+  void post_run();
   double compute_vector(int n);
 
 private:
