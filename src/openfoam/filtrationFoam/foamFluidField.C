@@ -149,12 +149,13 @@ std::vector<long> Foam::foamFluidField::cellsInBox
     return std::vector<long>(found.begin(), found.end());
 }
 
-double Foam::foamFluidField::sphereOverlapFraction(long cell, const Filtration::Vec3& c, double r) const
+const std::vector<Foam::FixedList<float, 3>>& Foam::foamFluidField::overlapSamples(label cell) const
 {
-    // stratified samples of the cell's bounding box that lie in the cell
+    auto found = overlapSamples_.find(cell);
+    if (found != overlapSamples_.end()) return found->second;
     const boundBox bb(mesh_.points(), mesh_.cellPoints()[cell], false);
     const int n = 6;
-    label inCell = 0, inBoth = 0;
+    std::vector<FixedList<float, 3>> samples;
     for (int i = 0; i < n; ++i)
         for (int j = 0; j < n; ++j)
             for (int k = 0; k < n; ++k)
@@ -163,11 +164,34 @@ double Foam::foamFluidField::sphereOverlapFraction(long cell, const Filtration::
                 (
                     bb.min() + cmptMultiply(bb.span(), vector((i + 0.5)/n, (j + 0.5)/n, (k + 0.5)/n))
                 );
-                if (!mesh_.pointInCell(s, label(cell))) continue;
-                ++inCell;
-                if (magSqr(s - toPoint(c)) < r*r) ++inBoth;
+                if (mesh_.pointInCell(s, cell)) samples.push_back({float(s.x()), float(s.y()), float(s.z())});
             }
-    return inCell ? scalar(inBoth)/inCell : 0.0;
+    return overlapSamples_.emplace(cell, std::move(samples)).first->second;
+}
+
+double Foam::foamFluidField::sphereOverlapFraction(long cell, const Filtration::Vec3& c, double r) const
+{
+    // the fraction of the cell's in-cell samples inside the sphere; a cell whose bounding box lies
+    // wholly inside (outside) the sphere is 1 (0) without sampling
+    const boundBox bb(mesh_.points(), mesh_.cellPoints()[cell], false);
+    const point x = toPoint(c);
+    scalar near = 0, far = 0;
+    for (direction d = 0; d < 3; ++d)
+    {
+        const scalar lo = bb.min()[d] - x[d], hi = bb.max()[d] - x[d];
+        near += lo > 0 ? lo*lo : hi < 0 ? hi*hi : 0;
+        far += max(lo*lo, hi*hi);
+    }
+    if (near >= r*r) return 0.0;
+    if (far <= r*r) return 1.0;
+    const auto& samples = overlapSamples(cell);
+    label inside = 0;
+    for (const auto& s : samples)
+    {
+        const scalar dx = s[0] - x[0], dy = s[1] - x[1], dz = s[2] - x[2];
+        inside += dx*dx + dy*dy + dz*dz < r*r;
+    }
+    return samples.empty() ? 0.0 : scalar(inside)/samples.size();
 }
 
 void Foam::foamFluidField::addMomentumSource(long cell, double Ksp, const Filtration::Vec3& F)

@@ -26,6 +26,8 @@ Description
 #include "interpolationCellPoint.H"
 #include "streamFunction2D.H"
 #include "fluid_field.h"
+#include <unordered_map>
+#include <vector>
 
 namespace Foam
 {
@@ -54,6 +56,10 @@ private:
     scalarField cellSize_;
     labelList wallFace_;          // per cell: its nearest resting no-slip wall face, -1: none
     autoPtr<streamFunction2D> psi_;
+    // per deposit cell, once: the stratified samples of its bounding box that lie in the cell
+    // (single precision: 6^3 samples are 2.6 kB a cell), for sphereOverlapFraction
+    mutable std::unordered_map<label, std::vector<FixedList<float, 3>>> overlapSamples_;
+    const std::vector<FixedList<float, 3>>& overlapSamples(label cell) const;
 
     static constexpr int maxWalk_ = 64;     // cells walked from the hint before searching
 
