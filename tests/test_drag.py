@@ -6,6 +6,7 @@ import re
 import pytest
 
 from conftest import deck_header, run_deck
+from filtration_tools import references
 
 MU, RHO_F, RHO_P, D = 0.05, 850.0, 2500.0, 1.0e-5
 TAU = RHO_P * D * D / (18 * MU)                      # Stokes relaxation time, 2.8e-6 s here
@@ -72,18 +73,15 @@ def fixed_point_gravity(law_phi, Re, d):
     return 3 * math.pi * MU * d * law_phi(Re) * vt / ((RHO_P - RHO_F) * volume), vt
 
 
-PHI = {
-    "abraham": lambda Re: (1 + 0.11 * math.sqrt(Re)) ** 2,
-    "turtonLevenspiel": lambda Re: 1 + 0.173 * Re**0.657 + 0.413 / (1 + 16300 * Re**-1.09) * Re / 24,
-}
+PHI = {law: (lambda Re, law=law: references.drag_correction(law, Re)) for law in ("abraham", "turtonLevenspiel")}
 
 
 @pytest.mark.validate
 @pytest.mark.parametrize("law", sorted(PHI))
 @pytest.mark.parametrize("Re", [10.0, 100.0, 1000.0])
 def test_terminal_velocity_at_law_fixed_point(tmp_path, check, law, Re):
-    """Settling at Re 10-1000: the terminal velocity is the law's own fixed point (independent
-    formula above), reached for a time step far above the relaxation time."""
+    """Settling at Re 10-1000: the terminal velocity is the law's own fixed point (the
+    reference drag law of references.py), reached for a time step far above the relaxation time."""
     d = 1e-3                                         # a large particle in oil reaches these Re
     g, vt = fixed_point_gravity(PHI[law], Re, d)
     tau = RHO_P * d * d / (18 * MU * PHI[law](Re))

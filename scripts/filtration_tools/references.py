@@ -16,6 +16,33 @@ def binomial_stderr(p, n):
     return math.sqrt(max(p * (1.0 - p), 0.0) / n) if n > 0 else float("inf")
 
 
+# --- drag laws (mirror of coupling/core/drag_laws.h; keep the two identical) ------------------
+
+DRAG_LAWS = ("none", "stokes", "schillerNaumann", "abraham", "turtonLevenspiel", "paperPrinted", "paperSwitch")
+
+
+def drag_correction(law, Re):
+    """Stokes correction phi(Re) = C_w Re / 24 of drag law `law` (F = 3 pi mu d phi(Re) (u_f - u_p)),
+    exactly as Filtration::dragCorrection in coupling/core/drag_laws.h: paperSwitch is Stokes below
+    Re 4, Abraham from 4 to 6000 (both ends included), Turton-Levenspiel above."""
+    if law == "none":
+        return 0.0
+    if law == "stokes":
+        return 1.0
+    if law == "schillerNaumann":
+        return 1.0 + 0.15 * Re**0.687 if Re < 1000.0 else 0.44 * Re / 24.0
+    if law == "abraham":
+        return (1.0 + 0.11 * math.sqrt(Re)) ** 2
+    if law == "turtonLevenspiel":
+        return 1.0 + 0.173 * Re**0.657 + (0.413 / (1.0 + 16300.0 * Re**-1.09) * Re / 24.0 if Re > 0.0 else 0.0)
+    if law == "paperPrinted":
+        return 1.0 + (5.48 * Re**0.427 + 0.36 * Re) / 24.0
+    if law == "paperSwitch":
+        return (1.0 if Re < 4.0 else drag_correction("abraham", Re) if Re <= 6000.0
+                else drag_correction("turtonLevenspiel", Re))
+    raise ValueError(f"unknown drag law '{law}'; valid laws: {', '.join(DRAG_LAWS)}")
+
+
 # --- clean flows (DESIGN 5) -------------------------------------------------------------------
 
 def poiseuille_slot(mu, mean_velocity, length, gap):
