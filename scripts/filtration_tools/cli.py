@@ -48,6 +48,8 @@ def cmd_run(args):
                         for k in outputs if not isinstance(outputs[k], (str, list, dict)))
     print(f"[run] {summary}")
     print(f"[run] results: {results_path}")
+    if "captured_series" in outputs:                   # plugging runs: plots come with the run
+        run_report(out)
     if outputs.get("lost"):
         raise RunFailed(f"{outputs['lost']} particle(s) unaccounted for (injected != in domain + captured + removed)")
     return 0
@@ -67,12 +69,17 @@ def cmd_sweep(args):
 
 
 def cmd_report(args):
-    # matplotlib lives in the project's virtual environment
     from .report import load
     load(args.dir)                                     # a clear error for a folder without results
     setup(quiet=True)
+    return run_report(args.dir)
+
+
+def run_report(folder):
+    # matplotlib lives in the project's virtual environment
     env = dict(os.environ, PYTHONPATH=str(REPO / "scripts"))
-    return subprocess.run([str(VENV / "bin" / "python"), "-m", "filtration_tools.report", args.dir], env=env).returncode
+    return subprocess.run([str(VENV / "bin" / "python"), "-m", "filtration_tools.report", str(folder)],
+                          env=env).returncode
 
 
 def parser():

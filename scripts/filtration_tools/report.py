@@ -6,6 +6,7 @@
                          Stechkina-Kirsch-Fuchs correlation (for information only, DESIGN 5) and
                          the critical Stokes number of point particles marked;
   pressure_drop.png      pressure drop against time of every run that has a series.
+  plugging.png           a plugging run: pressure drop, captured particles and efficiency against time.
 """
 import json
 from collections import defaultdict
@@ -74,6 +75,31 @@ def pressure_plot(runs, path, plt):
     plt.close(fig)
 
 
+def plugging_plot(run, path, plt):
+    """A plugging run (fibreArray): pressure drop and captured particles against time."""
+    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(6.5, 6), sharex=True)
+    dp = run["pressure_drop_series"]
+    ax1.plot([t for t, _ in dp], [p for _, p in dp], label="coupled")
+    ax1.axhline(run["clean_pressure_drop_pa"], ls="--", c="k", lw=0.8, label="clean array")
+    ax1.set_ylabel("pressure drop [Pa]")
+    ax1.legend()
+    captured = run["captured_series"]
+    ax2.plot([r[0] for r in captured], [r[1] for r in captured], label="captured")
+    eff = run["efficiency_series"]
+    ax3 = ax2.twinx()
+    ax3.plot([t for t, _ in eff], [e for _, e in eff], c="C2", label="efficiency (right)")
+    ax3.set_ylabel("captured / reached the fibres")
+    ax2.set_xlabel("time [s]")
+    ax2.set_ylabel("captured particles")
+    ax2.legend(loc="upper left")
+    ax3.legend(loc="lower right")
+    p = run["parameters"]
+    fig.suptitle(f"{run['case']}: d_p/d_c {p.get('size_ratio', 0):.2g}, {run['injected']} particles")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def report(folder):
     import matplotlib
     matplotlib.use("Agg")
@@ -84,6 +110,9 @@ def report(folder):
     if any(r["case"] == "singleFibre" for r in runs):
         written.append(folder / "efficiency_vs_stk.png")
         efficiency_plot([r for r in runs if r["case"] == "singleFibre"], written[-1], plt)
+    for k, r in enumerate(r for r in runs if "captured_series" in r):
+        written.append(folder / ("plugging.png" if k == 0 else f"plugging_{k}.png"))
+        plugging_plot(r, written[-1], plt)
     if any(r.get("coupled_pressure_drop_series") or r.get("pressure_drop_series") for r in runs):
         written.append(folder / "pressure_drop.png")
         pressure_plot(runs, written[-1], plt)

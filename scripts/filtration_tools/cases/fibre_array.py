@@ -1,0 +1,275 @@
+"""fibreArray: a particle cloud plugging a row of fibres at a fixed volume flow rate (coupled).
+
+The paper's simple multi-fibre case (its Fig. 10-12): `n_fibres` fibres of diameter d_f in a row
+along the flow, spaced s apart (s from the solid fraction alpha of the square array, periodic
+across y: an infinite filter of n_fibres layers), between a clear upstream block holding the
+cloud and a clear downstream block. The inlet velocity U fixes the volume flow rate.
+Particles of diameter d_p = size_ratio x d_c (d_c: the cells at the fibre) start with the local
+fluid velocity, are captured on touching a fibre or an immobilised particle (agglomerates),
+and their sphere-cell overlaps make the deposit field whose Darcy resistance (kozenyCarman or
+the paper's depot) the flow must push through: the pressure drop rises as the array plugs.
+Auxiliary points sample the flow over particles larger than the cells (coupling plan, auto).
+
+Two phases: filtrationFoam solves the clean flow to steady state, then runs on coupled, each
+fluid step one coupling interval with `flow_iterations` PIMPLE iterations (the flow follows
+the deposits quasi-steadily). Outputs: pressure-drop series and its rise over the clean array,
+captured count and mass against time, efficiency against time (captured over the particles
+that reached the array), particle conservation, VTK of particles and fields (ParaView), and
+plugging.png (pressure drop and captured particles against time; scripts/filtration report).
+"""
+import json
+import math
+import random
+from pathlib import Path
+
+from ..meshing.fibre_cell import FibreCell, array_block_mesh_dict
+from ..params import Param, UsageError, positive
+from .base import Case, RunFailed
+from .channel_fibre import next_prime
+from .flow_common import FLUID, solver_parameters
+from .foam import latest_time, prepare_case, read_pressure_drop, run_app, run_solver, set_parameters
+
+PARAMETERS = [
+    Param("n_fibres", 3, "1", "fibres in the row along the flow", lo=1),
+    Param("alpha", 0.2, "1", "fibre solid fraction of the array (sets the spacing)", lo=0.0, hi=0.6, lo_open=True),
+    positive("fibre_diameter", 2.0e-5, "m", "fibre diameter d_f"),
+    Param("size_ratio", 3.0, "1", "particle diameter over the cell size at the fibre, d_p/d_c "
+          "(unless particle_diameter is set)", lo=0.0, lo_open=True),
+    Param("particle_diameter", 0.0, "m", "particle diameter d_p; 0: size_ratio x d_c", lo=0.0),
+    positive("rho_p", 2500.0, "kg/m^3", "particle density"),
+    Param("elasticity", 0.0, "1", "normal elasticity of the impulse contacts", lo=0.0, hi=1.0),
+    positive("U", 1.0e-3, "m/s", "inlet (superficial) velocity"),
+    *FLUID,
+    Param("n_particles", 200, "1", "particles in the cloud", lo=1),
+    positive("cloud_length", 6.0, "1", "length of the upstream cloud in fibre spacings s"),
+    Param("collisions", True, "", "particle-particle contacts (deposits grow as agglomerates only with them)"),
+    Param("darcy", "kozenyCarman", "", "deposit resistance", choices=("kozenyCarman", "depot")),
+    positive("depot_C", 1.0e6, "kg/(m^3 s)", "darcy=depot: grad p = C depot u"),
+    Param("max_solid_fraction", 0.95, "1", "kozenyCarman cap: a plugged cell stays finite", lo=0.0, hi=1.0,
+          lo_open=True, hi_open=True),
+    Param("resolution", 8, "1", "cells along each quarter of a fibre and radially", lo=4),
+    positive("steps_per_radius", 10.0, "1", "fluid samples (coupling intervals) per fibre-radius transit a/U"),
+    Param("flow_iterations", 3, "1", "PIMPLE iterations of the flow per coupling interval", lo=1),
+    positive("max_transits", 4.0, "1", "longest run, in domain transit times at U"),
+    Param("frames", 10, "1", "VTK frames (particles and fields) per domain transit time", lo=1),
+    Param("seed", 1, "1", "cloud positions", lo=0),
+    Param("outside_particles", 0, "1", "extra particles placed inside the fibres, outside the fluid mesh "
+          "(a check: they are removed and counted as removed_outside)", lo=0),
+    Param("max_steps", 3000, "1", "clean-flow solve: pseudo-time steps at most", lo=1),
+    Param("steady_tolerance", 1e-7, "1", "clean-flow solve: steady when dp changes less per step", lo=0.0),
+    positive("dt_viscous", 10.0, "1", "clean-flow solve: time step in viscous times s^2/nu"),
+]
+
+STEP_IN_RADII = 0.5       # DEM step: at most this many particle radii at twice U
+DEPTH_IN_DIAMETERS = 6.0  # the 2D mesh's depth (periodic z in the DEM)
+CLEAR_LENGTH = 1.0        # downstream block and the gap before the cloud, in spacings
+
+
+def derive(v):
+    e = dict(v)
+    a = 0.5 * v["fibre_diameter"]
+    s = FibreCell(v["alpha"], v["fibre_diameter"], 1, 1, 1.0).side
+    d_c = a * 0.5 * math.pi / v["resolution"]                   # arc spacing: the cells at the fibre
+    d_p = v["particle_diameter"] or v["size_ratio"] * d_c
+    e.update(spacing=s, cell_size_at_fibre=d_c, particle_diameter=d_p, size_ratio=d_p / d_c)
+    if 2 * a + 2 * d_p >= s:
+        raise UsageError(f"particle_diameter {d_p:g} m: two particles do not pass between fibres {s:g} m apart")
+    e["depth"] = max(DEPTH_IN_DIAMETERS * d_p, 0.25 * v["fibre_diameter"])
+    e["upstream_length"] = (v["cloud_length"] + CLEAR_LENGTH) * s
+    e["domain_length"] = e["upstream_length"] + v["n_fibres"] * s + CLEAR_LENGTH * s
+    cloud_volume = v["cloud_length"] * s * s * e["depth"]
+    e["cloud_solid_fraction"] = v["n_particles"] * math.pi / 6 * d_p**3 / cloud_volume
+    if e["cloud_solid_fraction"] > 0.3:
+        raise UsageError(f"n_particles {v['n_particles']}: cloud solid fraction {e['cloud_solid_fraction']:.2f} "
+                         "> 0.3 does not fit at random; raise cloud_length")
+    e["particle_reynolds_number"] = v["rho_f"] * v["U"] * d_p / v["mu"]
+    e["fibre_reynolds_number"] = v["rho_f"] * v["U"] * v["fibre_diameter"] / v["mu"]
+    if e["fibre_reynolds_number"] > 0.1:
+        raise UsageError(f"U, mu, rho_f: fibre Reynolds number {e['fibre_reynolds_number']:.3g} > 0.1 "
+                         "(the Stokes drag of the scene is for creeping flow)")
+    e["relaxation_time"] = v["rho_p"] * d_p**2 / (18 * v["mu"])
+    sample_dt = a / v["U"] / v["steps_per_radius"]
+    e["dem_dt"] = min(sample_dt, STEP_IN_RADII * 0.5 * d_p / (2 * v["U"]))
+    e["coupling_steps"] = max(1, math.floor(sample_dt / e["dem_dt"] * (1 + 1e-9)))
+    e["coupling_interval"] = e["coupling_steps"] * e["dem_dt"]
+    e["end_time"] = v["max_transits"] * e["domain_length"] / v["U"]
+    e["intervals"] = math.ceil(e["end_time"] / e["coupling_interval"])
+    # VTK frames and series rows spread over one domain transit (the run ends once all settled)
+    transit = e["domain_length"] / v["U"] / e["coupling_interval"]
+    e["frame_intervals"] = max(1, round(transit / v["frames"]))
+    e["series_intervals"] = max(1, round(transit / 200))
+    return e
+
+
+def mesh(e):
+    return FibreCell(e["alpha"], e["fibre_diameter"], e["resolution"], e["resolution"], depth=e["depth"])
+
+
+def cloud(e, x0, x1, h):
+    """Non-overlapping random centres in [x0, x1] x [-h, h) x [0, depth) (periodic in y and z),
+    by rejection on a hash grid of cell size d_p."""
+    d, depth = e["particle_diameter"], e["depth"]
+    rng = random.Random(next_prime(10007 + e["seed"]))
+    grid, points = {}, []
+    key = lambda p: (int(p[0] // d), int((p[1] + h) // d), int(p[2] // d))
+    ny, nz = max(1, int(2 * h // d)), max(1, int(depth // d))
+    for _ in range(200 * e["n_particles"]):
+        if len(points) == e["n_particles"]:
+            break
+        p = (rng.uniform(x0, x1), rng.uniform(-h, h), rng.uniform(0.0, depth))
+        i, j, k = key(p)
+        near = (grid.get((i + di, (j + dj) % ny, (k + dk) % nz), ()) for di in (-1, 0, 1) for dj in (-1, 0, 1)
+                for dk in (-1, 0, 1))
+        if any(periodic_distance(p, q, 2 * h, depth) < d for cell in near for q in cell):
+            continue
+        grid.setdefault((i, j % ny, k % nz), []).append(p)
+        points.append(p)
+    if len(points) < e["n_particles"]:
+        raise UsageError(f"n_particles {e['n_particles']}: only {len(points)} fit into the cloud; raise cloud_length")
+    return sorted(points)
+
+
+def periodic_distance(p, q, wy, wz):
+    dy = abs(p[1] - q[1]) % wy
+    dz = abs(p[2] - q[2]) % wz
+    return math.sqrt((p[0] - q[0]) ** 2 + min(dy, wy - dy) ** 2 + min(dz, wz - dz) ** 2)
+
+
+def write_deck(case, e):
+    from ..paths import DECKS
+    s, h, a = e["spacing"], 0.5 * e["spacing"], 0.5 * e["fibre_diameter"]
+    x_in = -h - e["upstream_length"]
+    walls = case / "fibres.lmp"
+    walls.write_text("".join(f"fix fibre{k} all wall/gran model impulse tangential off cohesion capture "
+                             f"primitive type 2 zcylinder {a!r} {k * s!r} 0.0\n" for k in range(e["n_fibres"])))
+    atoms = case / "particles.lmp"
+    margin = e["particle_diameter"]
+    inside_fibres = [((k % e["n_fibres"]) * s, 0.0, 0.5 * e["depth"]) for k in range(e["outside_particles"])]
+    atoms.write_text("".join(f"create_atoms 1 single {x!r} {y!r} {z!r} units box\n"
+                             for x, y, z in cloud(e, x_in + margin, -h - CLEAR_LENGTH * s, h) + inside_fibres))
+    (case / "VTK").mkdir(exist_ok=True)
+    pair = "gran model impulse tangential off cohesion capture" if e["collisions"] else "none"
+    every = e["series_intervals"] * e["coupling_steps"]
+    dump_every = e["frame_intervals"] * e["coupling_steps"]
+    variables = {"xlo": x_in, "xhi": x_in + e["domain_length"], "ylo": -h, "yhi": h, "depth": e["depth"],
+                 "r_p": 0.5 * e["particle_diameter"], "rho_p": e["rho_p"], "mu": e["mu"], "rho_f": e["rho_f"],
+                 "e": e["elasticity"], "dt": e["dem_dt"], "skin": 0.5 * e["particle_diameter"], "pair": pair,
+                 "walls": str(walls), "particles": str(atoms), "every": every, "series": str(case / "series.dat"),
+                 "dump_every": dump_every, "dump": str(case / "particles" / "particles.*.dump")}
+    (case / "particles").mkdir(exist_ok=True)
+    head = "".join(f'variable {k} string "{v}"\n' if isinstance(v, str) else f"variable {k} equal {v!r}\n"
+                   for k, v in variables.items())
+    deck = case / "in.fibreArray"
+    deck.write_text(head + (DECKS / "in.fibreArray").read_text())
+    return deck
+
+
+def read_series(path):
+    rows = [list(map(float, l.split())) for l in Path(path).read_text().splitlines() if l and not l.startswith("#")]
+    if not rows:
+        raise RunFailed(f"no particle series in {path}")
+    return rows
+
+
+def execute(e, out_dir, launch):
+    out_dir = Path(out_dir)
+    cell = mesh(e)
+    s = e["spacing"]
+    darcy = {"darcyModel": e["darcy"], "depotC": e["depot_C"], "particleDiameter": e["particle_diameter"],
+             "maxSolidFraction": e["max_solid_fraction"],
+             "depositMode": "continuous" if e["darcy"] == "kozenyCarman" else "paper"}
+    parameters = {**solver_parameters(e, s), **darcy, "U": e["U"], "np": launch.np,
+                  "decomposition": (launch.np, 1, 1), "coupling": "none", "deck": '"none"',
+                  "demStepsPerFluidStep": e["coupling_steps"]}
+    case = prepare_case("fibreArray", out_dir, parameters)
+    (case / "system" / "blockMeshDict").write_text(
+        array_block_mesh_dict(cell, e["n_fibres"], e["upstream_length"], CLEAR_LENGTH * s))
+    run_app(case, "blockMesh")
+    run_solver(case, launch)                                               # phase 1: the clean array
+    clean = read_pressure_drop(case)
+    t0 = float(latest_time(case))
+    deck = write_deck(case, e)
+    coupled_solution(case, e["flow_iterations"])
+    set_parameters(case, {"coupling": "liggghts", "deck": f'"{deck}"', "startFrom": "latestTime",
+                          "deltaT": e["coupling_interval"], "endTime": t0 + e["intervals"] * e["coupling_interval"],
+                          "steadyTolerance": 0, "writeInterval": e["frame_intervals"]})
+    fix_purge(case)
+    run_solver(case, launch, log="filtrationFoam.coupled")                 # phase 2: the cloud
+    return outputs(case, e, clean[-1][1], t0)
+
+
+def coupled_solution(case, iterations):
+    """The coupled phase iterates the flow on from the last interval's: `iterations` PIMPLE
+    iterations per interval, each linear solve to 1 % (the steady clean flow was solved to 1e-12)."""
+    fv = case / "system" / "fvSolution"
+    text = fv.read_text().replace("nOuterCorrectors 1;", f"nOuterCorrectors {iterations};")
+    text = text.replace("pFinal { $p; relTol 0; }", "pFinal { $p; relTol 0.01; }")
+    text = text.replace("tolerance 1e-13; relTol 0; }", "tolerance 1e-13; relTol 0.01; }")
+    fv.write_text(text)
+
+
+def fix_purge(case):
+    """Keep every written time of the coupled phase (the VTK frames), not only the last."""
+    cd = case / "system" / "controlDict"
+    cd.write_text(cd.read_text().replace("purgeWrite      1;", "purgeWrite      0;"))
+
+
+def outputs(case, e, clean_dp, t0):
+    dem = json.loads((case / "dem.json").read_text())
+    counts = {k: int(dem[k]) for k in ("injected", "captured", "agglomerated", "on_fibre", "escaped_outlet",
+                                       "through_inlet", "moving", "removed_outside")}
+    counts["in_domain_moving"] = counts.pop("moving")
+    accounted = counts["in_domain_moving"] + counts["captured"] + counts["escaped_outlet"] + \
+        counts["through_inlet"] + counts["removed_outside"]
+    if accounted != counts["injected"]:
+        raise RunFailed(f"particles not conserved: injected {counts['injected']}, accounted for {accounted} {counts}")
+    dp = [[t - t0, p] for t, p, _ in read_pressure_drop(case) if t > t0]
+    mass = e["rho_p"] * math.pi / 6 * e["particle_diameter"] ** 3
+    series = read_series(case / "series.dat")
+    # series times are the DEM's (from the start of the coupled phase)
+    efficiency = [[t, c / (c + out) if c + out > 0 else 0.0] for t, c, _, out, _, _ in series]
+    vtk = write_vtk(case)
+    return {**counts, "particles_accounted": accounted,
+            "clean_pressure_drop_pa": clean_dp, "pressure_drop_pa": dp[-1][1] if dp else clean_dp,
+            "pressure_drop_rise": (dp[-1][1] if dp else clean_dp) / clean_dp,
+            "pressure_drop_series": dp, "captured_mass_kg": counts["captured"] * mass,
+            "captured_series": [[t, c, c * mass] for t, c, *_ in series],
+            "efficiency": counts["captured"] / max(1, counts["captured"] + counts["escaped_outlet"]),
+            "efficiency_series": efficiency, "vtk": vtk, "coupling_plan": coupling_plan(case)}
+
+
+def coupling_plan(case):
+    log = (case / "log.filtrationFoam.coupled").read_text()
+    return [l.strip() for l in log.splitlines()
+            if l.strip().startswith(("coupling plan", "auxiliary", "momentum", "deposit field"))]
+
+
+def write_vtk(case):
+    """Fields through foamToVTK (every written time); particles from the dumps as legacy VTK."""
+    run_app(case, "foamToVTK", args=["-fields", "(U p solidFraction depot)", "-noFunctionObjects"])
+    frames = []
+    for dump in sorted((case / "particles").glob("particles.*.dump")):
+        frames.append(str(dump_to_vtk(dump, case / "VTK" / f"{dump.stem}.vtk")))
+    return {"fields": str(case / "VTK"), "particles": frames}
+
+
+def dump_to_vtk(dump, path):
+    lines = dump.read_text().splitlines()
+    header = lines.index(next(l for l in lines if l.startswith("ITEM: ATOMS")))
+    names = lines[header].split()[2:]
+    rows = [l.split() for l in lines[header + 1:] if l.strip()]
+    col = {n: k for k, n in enumerate(names)}
+    out = ["# vtk DataFile Version 3.0", f"particles {dump.name}", "ASCII", "DATASET POLYDATA",
+           f"POINTS {len(rows)} double"]
+    out += [f"{r[col['x']]} {r[col['y']]} {r[col['z']]}" for r in rows]
+    out += [f"VERTICES {len(rows)} {2 * len(rows)}"] + [f"1 {k}" for k in range(len(rows))]
+    out += [f"POINT_DATA {len(rows)}", "SCALARS radius double 1", "LOOKUP_TABLE default"]
+    out += [r[col["radius"]] for r in rows]
+    out += ["SCALARS state double 1", "LOOKUP_TABLE default"] + [r[col["f_filtrationState"]] for r in rows]
+    out += ["VECTORS velocity double"] + [f"{r[col['vx']]} {r[col['vy']]} {r[col['vz']]}" for r in rows]
+    Path(path).write_text("\n".join(out) + "\n")
+    return path
+
+
+CASE = Case("fibreArray", "a particle cloud plugging a row of fibres at a fixed flow rate (coupled, depot feedback)",
+            PARAMETERS, derive, execute)

@@ -1,0 +1,79 @@
+"""fibreArray: a particle cloud plugging a row of fibres at a fixed volume flow rate (issue 7,
+the paper's Fig. 10-12). Hard cases asserted on every run: no NaN or blow-up (finite pressure
+drop, never far below the clean array's), converging pressure solves (no GAMG solve at its iteration
+limit, final residuals small), and particle conservation:
+    injected = moving in the domain + captured + escaped (outlet, inlet) + removed outside the mesh.
+
+- d_p/d_c = 4 (particles 4 cells at the fibre across, auxiliary points on) and a fully plugged
+  cross-section: 300 particles in a 3-fibre row with gaps of 2.5 d_p. Everything that reaches
+  the array is caught (efficiency > 0.95), and once the gap is closed the pressure drop grows
+  linearly with the captured particles (cake): the last half of the rise is within 15 % of a
+  straight line through the captured count. Two extra particles placed inside the fibres
+  (outside the fluid mesh) must be counted as removed_outside.
+- Processor boundaries: the same scene on 2 ranks (the mesh split along the flow) conserves
+  particles and plugs as well.
+"""
+import math
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from conftest import run_case
+
+PLUGGING = ("size_ratio=4", "n_particles=300", "outside_particles=2")
+
+
+def check_hard_case(res, check, label):
+    dp = np.array([p for _, p in res["pressure_drop_series"]])
+    check(f"{label}: pressure drop finite (non-finite count)", 0, int((~np.isfinite(dp)).sum()), 0)
+    # the cloud's momentum feedback may lower it a little (particles running ahead push the fluid:
+    # -0.4 % measured) before the deposits raise it; a collapse would be a failed solve
+    check(f"{label}: smallest pressure drop over the clean array's (>= 0.95)", 1.0,
+          min(1.0, dp.min() / res["clean_pressure_drop_pa"]), 0.05)
+    accounted = res["in_domain_moving"] + res["captured"] + res["escaped_outlet"] + res["through_inlet"] + \
+        res["removed_outside"]
+    check(f"{label}: particles conserved (injected vs accounted)", res["injected"], accounted, 0)
+    log = (Path(res["vtk"]["fields"]).parent / "log.filtrationFoam.coupled").read_text()
+    iterations = [int(n) for n in re.findall(r"Solving for p, .* No Iterations (\d+)", log)]
+    check(f"{label}: largest GAMG iteration count for p (limit 1000)", 0, max(iterations), 999)
+    # every solve reaches its target: relTol 0.01 of the initial residual, or the tolerance 1e-12
+    solves = re.findall(r"Solving for p, Initial residual = (\S+), Final residual = (\S+),", log)
+    worst = max(float(f) / max(float(i), 1e-300) for i, f in solves if float(f) > 1e-12)
+    check(f"{label}: largest final/initial p residual (target 0.01)", 0.0, worst, 0.01)
+
+
+@pytest.mark.e2e
+@pytest.mark.validate
+def test_large_particles_plug_the_array(tmp_path, check):
+    res = run_case("fibreArray", tmp_path / "run", *PLUGGING)
+    check_hard_case(res, check, "d_p/d_c 4")
+    check("d_p over the cells at the fibre", 4.0, res["parameters"]["size_ratio"], 1e-9)
+    check("particles placed inside the fibres, removed and counted", 2, res["removed_outside"], 0)
+    check("efficiency of the plugged array (>= 0.95)", 1.0, res["efficiency"], 0.05)
+    rise = res["pressure_drop_rise"]
+    assert rise > 5, f"a plugged cross-section must raise the pressure drop (x{rise:.3g})"
+    # cake regime: dp(t) against captured(t) over the second half of the rise is a straight line
+    t_dp, dp = np.array(res["pressure_drop_series"]).T
+    t_c, n_c = np.array([r[:2] for r in res["captured_series"]]).T
+    half = dp >= 0.5 * (dp[-1] + res["clean_pressure_drop_pa"])
+    captured = np.interp(t_dp[half], t_c, n_c)
+    slope, offset = np.polyfit(captured, dp[half], 1)
+    residual = np.abs(np.polyval([slope, offset], captured) - dp[half]).max()
+    check("plugged: largest distance of dp from a line in the captured count [Pa]", 0.0, residual,
+          0.15 * (dp[-1] - dp[half][0]))
+    frames = res["vtk"]["particles"]
+    assert len(frames) >= 3 and all(Path(f).exists() for f in frames), "VTK particle frames missing"
+    assert any(Path(res["vtk"]["fields"]).glob("*.vtk")) or any(Path(res["vtk"]["fields"]).rglob("*.vtu")), \
+        "foamToVTK wrote no field files"
+    assert (tmp_path / "run" / "plugging.png").exists()
+
+
+@pytest.mark.e2e
+@pytest.mark.mpi
+def test_plugging_across_two_ranks(tmp_path, check):
+    res = run_case("fibreArray", tmp_path / "run", *PLUGGING, np=2)
+    check_hard_case(res, check, "2 ranks")
+    check("2 ranks: particles placed inside the fibres, removed", 2, res["removed_outside"], 0)
+    check("2 ranks: efficiency of the plugged array", 1.0, res["efficiency"], 0.05)
