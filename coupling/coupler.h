@@ -52,6 +52,7 @@ public:
   void feedback();
 
   long removedOutside() const { return removedOutside_; }
+  void setRemovedOutside(long n) { removedOutside_ = n; }     // a restart continues the count
   long withAuxiliaryPoints() const { return withAuxiliaryPoints_; }   // this rank's, last exchange
   long sampledRemotely() const { return sampledRemotely_; }           // this rank's, last exchange
   //- Force on the fluid from this rank's particles in the last feedback [N]

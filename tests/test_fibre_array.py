@@ -13,6 +13,7 @@ limit, final residuals small), and particle conservation:
 - Processor boundaries: the same scene on 2 ranks (the mesh split along the flow) conserves
   particles and plugs as well.
 """
+import json
 import math
 import re
 from pathlib import Path
@@ -20,7 +21,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from conftest import run_case
+from conftest import run_case, run_launcher
 
 PLUGGING = ("size_ratio=4", "n_particles=300", "outside_particles=2")
 
@@ -77,3 +78,31 @@ def test_plugging_across_two_ranks(tmp_path, check):
     check_hard_case(res, check, "2 ranks")
     check("2 ranks: particles placed inside the fibres, removed", 2, res["removed_outside"], 0)
     check("2 ranks: efficiency of the plugged array", 1.0, res["efficiency"], 0.05)
+
+
+@pytest.mark.e2e
+def test_restart_continues_the_run_exactly(tmp_path, check):
+    """A coupled run stopped at 0.1 s and resumed from its written state (the fluid time folder in
+    binary, LIGGGHTS write_restart, the coupler's counters and plan) against the uninterrupted run:
+    the same pressure-drop series and counts. Binary fields and restart files keep every bit, so
+    the series must agree to round-off (measured: identical)."""
+    whole = run_case("fibreArray", tmp_path / "whole", *PLUGGING)
+    out = tmp_path / "stopped"
+    first = run_case("fibreArray", out, *PLUGGING, "stop_time=0.1")
+    assert first["stopped"] and first["captured"] < whole["captured"], "the stop must come before the end"
+    args = ["run", "fibreArray", "--out", out, "--overwrite"]
+    for s in (*PLUGGING, "resume=true"):
+        args += ["--set", s]
+    res = run_launcher(*args)
+    assert res.returncode == 0, res.stdout + res.stderr
+    resumed = json.loads((out / "results.json").read_text())
+    for key in ("injected", "captured", "agglomerated", "on_fibre", "escaped_outlet", "removed_outside",
+                "in_domain_moving"):
+        check(f"restart: {key}", whole[key], resumed[key], 0)
+    a = np.array([p for _, p in whole["pressure_drop_series"]])
+    b = np.array([p for _, p in resumed["pressure_drop_series"]])
+    check("restart: pressure-drop series length", len(a), len(b), 0)
+    check("restart: largest relative dp difference over the series", 0.0, np.abs(a - b).max() / a.max(), 1e-9)
+    ca, cb = np.array(whole["captured_series"]), np.array(resumed["captured_series"])
+    check("restart: captured-series rows", len(ca), len(cb), 0)
+    check("restart: largest captured-count difference over the series", 0, np.abs(ca[:, 1] - cb[:, 1]).max(), 0)

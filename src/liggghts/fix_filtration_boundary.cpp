@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include "atom.h"
 #include "atom_vec.h"
+#include "comm.h"
 #include "error.h"
 #include "force.h"
 
@@ -27,6 +28,7 @@ FixFiltrationBoundary::FixFiltrationBoundary(LAMMPS *lmp, int narg, char **arg)
   size_vector = 2;
   global_freq = 1;
   extvector = 0;
+  restart_global = 1;
 }
 
 int FixFiltrationBoundary::setmask()
@@ -67,6 +69,21 @@ void FixFiltrationBoundary::pre_exchange()
 void FixFiltrationBoundary::post_run()
 {
   pre_exchange();
+}
+
+void FixFiltrationBoundary::write_restart(FILE *fp)
+{
+  if (comm->me != 0) return;
+  const int size = 2 * sizeof(double);
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(removed, sizeof(double), 2, fp);
+}
+
+void FixFiltrationBoundary::restart(char *buf)
+{
+  const double *saved = reinterpret_cast<const double *>(buf);
+  removed[0] = saved[0];
+  removed[1] = saved[1];
 }
 
 double FixFiltrationBoundary::compute_vector(int n)

@@ -8,7 +8,8 @@
    particle past the outlet (it would count it as outside its mesh, not as escaped).
    Place LO and HI at or inside the box.
 
-   Global vector (f_ID[1], f_ID[2]): cumulative count removed through LO (inlet), HI (outlet).
+   Global vector (f_ID[1], f_ID[2]): cumulative count removed through LO (inlet), HI (outlet);
+   kept in restart files (write_restart / read_restart, then the fix defined again).
    Example: fix out all filtration/boundary x 0.0 2.0e-4
 */
 #ifndef FILTRATION_FIX_BOUNDARY_H
@@ -26,6 +27,8 @@ public:
   void pre_exchange();
   void post_run();
   double compute_vector(int n);
+  void write_restart(FILE *fp);
+  void restart(char *buf);
 
 private:
   int dim;

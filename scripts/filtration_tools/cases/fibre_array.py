@@ -27,7 +27,8 @@ from ..params import Param, UsageError, positive
 from .base import Case, RunFailed
 from .channel_fibre import next_prime
 from .flow_common import FLUID, solver_parameters
-from .foam import latest_time, prepare_case, read_pressure_drop, run_app, run_solver, set_parameters
+from .foam import (latest_time, prepare_case, read_parameters, read_pressure_drop, run_app, run_solver,
+                   set_parameters)
 
 PARAMETERS = [
     Param("n_fibres", 3, "1", "fibres in the row along the flow", lo=1),
@@ -55,6 +56,9 @@ PARAMETERS = [
     Param("seed", 1, "1", "cloud positions", lo=0),
     Param("outside_particles", 0, "1", "extra particles placed inside the fibres, outside the fluid mesh "
           "(a check: they are removed and counted as removed_outside)", lo=0),
+    Param("stop_time", 0.0, "s", "stop the coupled phase after this time, writing its state (0: run to the "
+          "end); `--set resume=true` with the same --out continues it", lo=0.0),
+    Param("resume", False, "", "continue the coupled run in --out from its last written state"),
     Param("max_steps", 3000, "1", "clean-flow solve: pseudo-time steps at most", lo=1),
     Param("steady_tolerance", 1e-7, "1", "clean-flow solve: steady when dp changes less per step", lo=0.0),
     positive("dt_viscous", 10.0, "1", "clean-flow solve: time step in viscous times s^2/nu"),
@@ -145,13 +149,13 @@ def write_deck(case, e):
     atoms = case / "particles.lmp"
     margin = e["particle_diameter"]
     inside_fibres = [((k % e["n_fibres"]) * s, 0.0, 0.5 * e["depth"]) for k in range(e["outside_particles"])]
-    atoms.write_text("".join(f"create_atoms 1 single {x!r} {y!r} {z!r} units box\n"
-                             for x, y, z in cloud(e, x_in + margin, -h - CLEAR_LENGTH * s, h) + inside_fibres))
+    e["positions"] = cloud(e, x_in + margin, -h - CLEAR_LENGTH * s, h) + inside_fibres
+    atoms.write_text("".join(f"create_atoms 1 single {x!r} {y!r} {z!r} units box\n" for x, y, z in e["positions"]))
     (case / "VTK").mkdir(exist_ok=True)
     pair = "gran model impulse tangential off cohesion capture" if e["collisions"] else "none"
     every = e["series_intervals"] * e["coupling_steps"]
     dump_every = e["frame_intervals"] * e["coupling_steps"]
-    variables = {"xlo": x_in, "xhi": x_in + e["domain_length"], "ylo": -h, "yhi": h, "depth": e["depth"],
+    variables = {"injected": len(e["positions"]), "xlo": x_in, "xhi": x_in + e["domain_length"], "ylo": -h, "yhi": h, "depth": e["depth"],
                  "r_p": 0.5 * e["particle_diameter"], "rho_p": e["rho_p"], "mu": e["mu"], "rho_f": e["rho_f"],
                  "e": e["elasticity"], "dt": e["dem_dt"], "skin": 0.5 * e["particle_diameter"], "pair": pair,
                  "walls": str(walls), "particles": str(atoms), "every": every, "series": str(case / "series.dat"),
@@ -165,7 +169,14 @@ def write_deck(case, e):
 
 
 def read_series(path):
-    rows = [list(map(float, l.split())) for l in Path(path).read_text().splitlines() if l and not l.startswith("#")]
+    """series.dat rows; a restart appends from its own start time, replacing the rows from there on."""
+    rows = []
+    for line in Path(path).read_text().splitlines():
+        if line and not line.startswith("#"):
+            row = list(map(float, line.split()))
+            while rows and rows[-1][0] >= row[0]:
+                rows.pop()
+            rows.append(row)
     if not rows:
         raise RunFailed(f"no particle series in {path}")
     return rows
@@ -173,6 +184,8 @@ def read_series(path):
 
 def execute(e, out_dir, launch):
     out_dir = Path(out_dir)
+    if e["resume"]:
+        return resume(e, out_dir, launch)
     cell = mesh(e)
     s = e["spacing"]
     darcy = {"darcyModel": e["darcy"], "depotC": e["depot_C"], "particleDiameter": e["particle_diameter"],
@@ -186,16 +199,33 @@ def execute(e, out_dir, launch):
         array_block_mesh_dict(cell, e["n_fibres"], e["upstream_length"], CLEAR_LENGTH * s))
     run_app(case, "blockMesh")
     run_solver(case, launch)                                               # phase 1: the clean array
-    clean = read_pressure_drop(case)
     t0 = float(latest_time(case))
     deck = write_deck(case, e)
     coupled_solution(case, e["flow_iterations"])
+    full = t0 + e["intervals"] * e["coupling_interval"]
+    end = min(full, t0 + e["stop_time"]) if e["stop_time"] else full
     set_parameters(case, {"coupling": "liggghts", "deck": f'"{deck}"', "startFrom": "latestTime",
-                          "deltaT": e["coupling_interval"], "endTime": t0 + e["intervals"] * e["coupling_interval"],
+                          "deltaT": e["coupling_interval"], "endTime": end, "coupledStart": t0,
                           "steadyTolerance": 0, "writeInterval": e["frame_intervals"]})
     fix_purge(case)
     run_solver(case, launch, log="filtrationFoam.coupled")                 # phase 2: the cloud
-    return outputs(case, e, clean[-1][1], t0)
+    return outputs(case, e, t0, stopped=end < full)
+
+
+def resume(e, out_dir, launch):
+    """Continue the coupled phase from the case's last written state (fluid time folder and
+    liggghts/<time>.restart): startFrom latestTime, the end time of the uninterrupted run."""
+    case = out_dir / "case"
+    parameters = case / "parameters"
+    if not parameters.exists():
+        raise UsageError(f"resume: no case in {out_dir} to continue (run without resume first)")
+    t0 = float(read_parameters(case)["coupledStart"])
+    latest = latest_time(case)
+    if float(latest) <= t0 or not (case / "liggghts" / f"{latest}.restart").exists():
+        raise UsageError(f"resume: {case} has no written coupled state (liggghts/{latest}.restart)")
+    set_parameters(case, {"endTime": t0 + e["intervals"] * e["coupling_interval"]})
+    run_solver(case, launch, log=f"filtrationFoam.coupled.{latest}")
+    return outputs(case, e, t0, stopped=False)
 
 
 def coupled_solution(case, iterations):
@@ -209,12 +239,14 @@ def coupled_solution(case, iterations):
 
 
 def fix_purge(case):
-    """Keep every written time of the coupled phase (the VTK frames), not only the last."""
+    """Keep every written time of the coupled phase (the VTK frames), not only the last, in binary:
+    a restart then reads the fields exactly as they were (ascii keeps 12 digits)."""
     cd = case / "system" / "controlDict"
-    cd.write_text(cd.read_text().replace("purgeWrite      1;", "purgeWrite      0;"))
+    cd.write_text(cd.read_text().replace("purgeWrite      1;", "purgeWrite      0;")
+                  .replace("writeFormat     ascii;", "writeFormat     binary;"))
 
 
-def outputs(case, e, clean_dp, t0):
+def outputs(case, e, t0, stopped):
     dem = json.loads((case / "dem.json").read_text())
     counts = {k: int(dem[k]) for k in ("injected", "captured", "agglomerated", "on_fibre", "escaped_outlet",
                                        "through_inlet", "moving", "removed_outside")}
@@ -223,13 +255,15 @@ def outputs(case, e, clean_dp, t0):
         counts["through_inlet"] + counts["removed_outside"]
     if accounted != counts["injected"]:
         raise RunFailed(f"particles not conserved: injected {counts['injected']}, accounted for {accounted} {counts}")
-    dp = [[t - t0, p] for t, p, _ in read_pressure_drop(case) if t > t0]
+    rows = read_pressure_drop(case)
+    clean_dp = [p for t, p, _ in rows if t <= t0][-1]
+    dp = [[t - t0, p] for t, p, _ in rows if t > t0]
     mass = e["rho_p"] * math.pi / 6 * e["particle_diameter"] ** 3
     series = read_series(case / "series.dat")
     # series times are the DEM's (from the start of the coupled phase)
     efficiency = [[t, c / (c + out) if c + out > 0 else 0.0] for t, c, _, out, _, _ in series]
     vtk = write_vtk(case)
-    return {**counts, "particles_accounted": accounted,
+    return {**counts, "particles_accounted": accounted, "stopped": stopped,
             "clean_pressure_drop_pa": clean_dp, "pressure_drop_pa": dp[-1][1] if dp else clean_dp,
             "pressure_drop_rise": (dp[-1][1] if dp else clean_dp) / clean_dp,
             "pressure_drop_series": dp, "captured_mass_kg": counts["captured"] * mass,
@@ -239,7 +273,7 @@ def outputs(case, e, clean_dp, t0):
 
 
 def coupling_plan(case):
-    log = (case / "log.filtrationFoam.coupled").read_text()
+    log = "".join(p.read_text() for p in sorted(case.glob("log.filtrationFoam.coupled*")))
     return [l.strip() for l in log.splitlines()
             if l.strip().startswith(("coupling plan", "auxiliary", "momentum", "deposit field"))]
 

@@ -98,14 +98,20 @@ def run_solver(case, launch, log=None):
 
 
 def read_pressure_drop(case):
-    """postProcessing/pressureDrop: rows of (time, dp [Pa], superficial velocity [m/s])."""
-    files = sorted(Path(case).glob("postProcessing/pressureDrop/*/pressureDrop.dat"))
+    """postProcessing/pressureDrop: rows of (time, dp [Pa], superficial velocity [m/s]) of every
+    run of the case in time order (one folder per start time; a restart's rows replace those at
+    or after its start)."""
+    files = sorted(Path(case).glob("postProcessing/pressureDrop/*/pressureDrop.dat"),
+                   key=lambda f: float(f.parent.name))
     if not files:
         raise RunFailed(f"no pressure drop written in {case}/postProcessing/pressureDrop")
     rows = []
-    for line in files[-1].read_text().splitlines():
-        if line and not line.startswith("#"):
-            rows.append(tuple(float(x) for x in line.split()))
+    for f in files:
+        start = float(f.parent.name)
+        rows = [r for r in rows if r[0] <= start]
+        for line in f.read_text().splitlines():
+            if line and not line.startswith("#"):
+                rows.append(tuple(float(x) for x in line.split()))
     return rows
 
 

@@ -1,6 +1,8 @@
 #include "couplingHook.H"
 #include "IOdictionary.H"
 #include "Time.H"
+#include "IFstream.H"
+#include "OFstream.H"
 #include "darcyResistance.H"
 #include "foamFluidField.H"
 #include "coupler.h"
@@ -90,11 +92,20 @@ Foam::couplingHook::couplingHook
         MPI_Init(nullptr, nullptr);        // serial OpenFOAM does not initialise MPI (DESIGN 3.6)
         initialisedMpi_ = true;
     }
+    // restart: the DEM state written with the fluid's start time (write()), if there is one; the
+    // deck reads it when `restarting` is 1 (read_restart ${restart_file} instead of building)
+    restartDir_ = mesh.time().globalPath()/"liggghts";
+    const fileName restartFile(restartDir_/(mesh.time().timeName() + ".restart"));
+    const bool restarting = isFile(restartFile);
+    const std::string logSuffix(restarting ? "." + mesh.time().timeName() : std::string());
     dem_.reset(new Filtration::DemHost
     (
         // a screen file, not "none": some LIGGGHTS fixes print to the screen unchecked
-        MPI_COMM_WORLD, {"-log", (mesh.time().path()/"log.liggghts"), "-screen", (mesh.time().path()/"screen.liggghts")}
+        MPI_COMM_WORLD,
+        {"-log", mesh.time().path()/word("log.liggghts" + logSuffix), "-screen", mesh.time().path()/"screen.liggghts",
+         "-var", "restarting", restarting ? "1" : "0", "-var", "restart_file", restarting ? restartFile : "none"}
     ));
+    if (restarting) Info<< "coupling: DEM restarts from " << restartFile << endl;
     dem_->file(deck);
 
     const scalar dtFluid = mesh.time().deltaTValue(), interval = settings.demStepsPerInterval*dem_->timestep();
@@ -125,14 +136,32 @@ Foam::couplingHook::couplingHook
     plan.feedback = feedback;
     plan.auxiliary = auxiliary;
     Filtration::CouplingPlan chosen;
-    try
+    if (restarting)
     {
-        chosen = Filtration::planCoupling(scene, plan);
+        // the plan the run was started with: a restart continues the same model (the particle
+        // volume fraction or the flow may have changed since, and the start was checked then)
+        IFstream is(restartDir_/(mesh.time().timeName() + ".state"));
+        const dictionary state(is);
+        chosen.momentumFeedback = state.get<bool>("momentumFeedback");
+        chosen.auxiliaryPoints = state.get<bool>("auxiliaryPoints");
+        removedAtRestart_ = state.get<label>("removedOutside");
+        chosen.log = "coupling plan of the restarted run: momentum feedback "
+            + std::string(chosen.momentumFeedback ? "on" : "off") + ", auxiliary points "
+            + std::string(chosen.auxiliaryPoints ? "on" : "off");
     }
-    catch (const std::invalid_argument& e)
+    else
     {
-        FatalIOErrorInFunction(dict) << e.what() << exit(FatalIOError);
+        try
+        {
+            chosen = Filtration::planCoupling(scene, plan);
+        }
+        catch (const std::invalid_argument& e)
+        {
+            FatalIOErrorInFunction(dict) << e.what() << exit(FatalIOError);
+        }
     }
+    momentumFeedback_ = chosen.momentumFeedback;
+    auxiliaryPoints_ = chosen.auxiliaryPoints;
     Info<< chosen.log.c_str() << endl;
     if (frozenFlow_ && chosen.momentumFeedback)
     {
@@ -160,6 +189,23 @@ Foam::couplingHook::couplingHook
         depositSmoothing
     ));
     coupler_.reset(new Filtration::Coupler(*dem_, *fluid_, settings));
+    coupler_->setRemovedOutside(removedAtRestart_);
+}
+
+void Foam::couplingHook::write(const Time& runTime) const
+{
+    if (!dem_ || !runTime.writeTime()) return;
+    // every rank takes part in write_restart; the master writes the coupler's own counters
+    if (Pstream::master()) mkDir(restartDir_);
+    MPI_Barrier(MPI_COMM_WORLD);
+    dem_->command("write_restart " + restartDir_/(runTime.timeName() + ".restart"));
+    if (Pstream::master())
+    {
+        OFstream os(restartDir_/(runTime.timeName() + ".state"));
+        os  << "removedOutside " << coupler_->removedOutside() << ";" << nl
+            << "momentumFeedback " << (momentumFeedback_ ? "true" : "false") << ";" << nl
+            << "auxiliaryPoints " << (auxiliaryPoints_ ? "true" : "false") << ";" << nl;
+    }
 }
 
 Foam::couplingHook::~couplingHook()

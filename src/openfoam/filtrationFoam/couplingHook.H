@@ -64,6 +64,9 @@ private:
     long released_ = -1;                 // particles moving at the first interval
     wordList report_;
     fileName results_;
+    fileName restartDir_;                // liggghts/ at the case root: <time>.restart, <time>.state
+    bool momentumFeedback_ = false, auxiliaryPoints_ = false;   // the coupling plan, for restarts
+    long removedAtRestart_ = 0;
 
 public:
     couplingHook
@@ -79,6 +82,10 @@ public:
 
     //- Exchange with the particles and advance them over one coupling interval
     void beforeFluidStep();
+
+    //- At the fluid's write times: the DEM state (LIGGGHTS write_restart) and the coupler's
+    //  counters to liggghts/<time>.restart and .state; a run started from that time reads them
+    void write(const Time& runTime) const;
 
     //- flow frozen: one-way coupling through a steady flow, which is not solved again
     bool frozenFlow() const { return frozenFlow_; }

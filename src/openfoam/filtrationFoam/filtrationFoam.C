@@ -61,6 +61,7 @@ int main(int argc, char *argv[])
             Info<< "Every particle is captured or gone: end" << nl;
             runTime.writeAndEnd();
             driver.write();
+            coupling.write(runTime);
             break;
         }
 
@@ -100,11 +101,16 @@ int main(int argc, char *argv[])
             Info<< "Steady: pressure drop changed by less than " << steadyTolerance << " (relative)" << nl;
             runTime.writeAndEnd();
         }
+        else if (runTime.value() > runTime.endTime().value() - 0.5*runTime.deltaTValue() && !runTime.writeTime())
+        {
+            runTime.writeNow();     // the last step is always written: a run can be continued from it
+        }
         else
         {
             runTime.write();
         }
         driver.write();
+        coupling.write(runTime);
 
         runTime.printExecutionTime(Info);
     }
