@@ -84,6 +84,24 @@ def test_missing_elasticity_names_property(tmp_path):
 
 
 @pytest.mark.unit
+@pytest.mark.parametrize("E", [-0.1, 1.5])
+def test_elasticity_outside_unit_interval_is_refused(tmp_path, E):
+    """Bad input: E outside [0, 1] (a restitution coefficient) stops the run naming elasticity."""
+    rc, out, _ = run_deck(tmp_path, single_particle(E=E))
+    assert rc == 1, out
+    assert "ERROR" in out and "elasticity" in out, out[-800:]
+
+
+@pytest.mark.unit
+@pytest.mark.parametrize("d", [-1e-5, 0.0])
+def test_nonpositive_diameter_is_refused(tmp_path, d):
+    """Bad input: a negative or zero particle diameter stops the run with LIGGGHTS' own error."""
+    rc, out, _ = run_deck(tmp_path, single_particle(d=d))
+    assert rc == 1, out
+    assert "ERROR" in out and "diameter" in out.lower(), out[-800:]
+
+
+@pytest.mark.unit
 def test_capture_marks_particle_immobilised(tmp_path, check):
     deck = single_particle(cohesion="cohesion capture", extra="fix state all filtration/state")
     deck += "variable n_immobile equal f_state[3]\n"
