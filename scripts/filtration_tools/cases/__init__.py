@@ -8,9 +8,10 @@ from .darcy_block import CASE as DARCY_BLOCK
 from .deposit_layer import CASE as DEPOSIT_LAYER
 from .fibre_array import CASE as FIBRE_ARRAY
 from .fibre_cell import CASE as FIBRE_CELL
+from .fibre_mat import CASE as FIBRE_MAT
 from .single_fibre import CASE as SINGLE_FIBRE
 
-CASES = {c.name: c for c in (BLOW_OFF, CHANNEL, CHANNEL_FIBRE, CHANNEL_PARTICLES, DARCY_BLOCK, DEPOSIT_LAYER, FIBRE_ARRAY, FIBRE_CELL,
+CASES = {c.name: c for c in (BLOW_OFF, CHANNEL, CHANNEL_FIBRE, CHANNEL_PARTICLES, DARCY_BLOCK, DEPOSIT_LAYER, FIBRE_ARRAY, FIBRE_CELL, FIBRE_MAT,
                                      SINGLE_FIBRE)}
 
 

@@ -30,6 +30,15 @@ from .flow_common import FLUID, solver_parameters
 from .foam import (latest_time, prepare_case, read_parameters, read_pressure_drop, run_app, run_solver,
                    set_parameters)
 
+# the deposit model of the plugging scenes (fibreArray, fibreMat)
+DEPOSIT = [
+    Param("collisions", True, "", "particle-particle contacts (deposits grow as agglomerates only with them)"),
+    Param("darcy", "kozenyCarman", "", "deposit resistance", choices=("kozenyCarman", "depot")),
+    positive("depot_C", 1.0e6, "kg/(m^3 s)", "darcy=depot: grad p = C depot u"),
+    Param("max_solid_fraction", 0.95, "1", "kozenyCarman cap: a plugged cell stays finite", lo=0.0, hi=1.0,
+          lo_open=True, hi_open=True),
+]
+
 PARAMETERS = [
     Param("n_fibres", 3, "1", "fibres in the row along the flow", lo=1),
     Param("alpha", 0.2, "1", "fibre solid fraction of the array (sets the spacing)", lo=0.0, hi=0.6, lo_open=True),
@@ -43,11 +52,7 @@ PARAMETERS = [
     *FLUID,
     Param("n_particles", 200, "1", "particles in the cloud", lo=1),
     positive("cloud_length", 6.0, "1", "length of the upstream cloud in fibre spacings s"),
-    Param("collisions", True, "", "particle-particle contacts (deposits grow as agglomerates only with them)"),
-    Param("darcy", "kozenyCarman", "", "deposit resistance", choices=("kozenyCarman", "depot")),
-    positive("depot_C", 1.0e6, "kg/(m^3 s)", "darcy=depot: grad p = C depot u"),
-    Param("max_solid_fraction", 0.95, "1", "kozenyCarman cap: a plugged cell stays finite", lo=0.0, hi=1.0,
-          lo_open=True, hi_open=True),
+    *DEPOSIT,
     Param("resolution", 8, "1", "cells along each quarter of a fibre and radially", lo=4),
     positive("steps_per_radius", 10.0, "1", "fluid samples (coupling intervals) per fibre-radius transit a/U"),
     Param("flow_iterations", 3, "1", "PIMPLE iterations of the flow per coupling interval", lo=1),

@@ -1,0 +1,109 @@
+"""fibreMat: a particle cloud through a random fibre mat, end to end (issue: a scene with realistic
+geometry). The fibres are generated as an STL, the fluid mesh is snappyHexMesh's, the same fibres
+are the particles' LIGGGHTS mesh wall; filtrationFoam solves the clean mat, then runs coupled.
+
+Hard cases: particle conservation
+    injected = moving in the domain + captured + escaped (outlet, inlet) + removed outside the mesh
+(with two particles placed inside fibres, outside the fluid mesh, and a run stopped while some
+particles still move), a finite pressure drop, captures on the fibres, and bad geometry refused
+before anything runs (exit code 2, the file named, an earlier results.json kept).
+"""
+import json
+import re
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from conftest import run_case, run_launcher
+from filtration_tools.cases import CASES
+from filtration_tools.cases.fibre_mat import generated_mat
+from filtration_tools.meshing.fibre_mat import read_stl_triangles, write_fibre_stl, write_stl
+from filtration_tools.params import resolve
+
+
+@pytest.mark.e2e
+@pytest.mark.validate
+def test_cloud_through_fibre_mat(tmp_path, check):
+    """Defaults (8 fibres of 20 um in 400 x 200 x 200 um, cells 10 um, 5 um at the fibres; 200
+    particles of 10 um at U = 1 mm/s) plus two particles inside fibres, stopped after one transit (0.4 s).
+
+    Clean mat against Davies' correlation, dp = 64 alpha^1.5 (1 + 56 alpha^3) mu U L / d_f^2, with
+    L the fibres' extent along the flow (175.5 um) and alpha their solid fraction in it (0.0593):
+    measured 14.64 Pa against 20.49 Pa, -28.5 %. Tolerance 35 %: Davies fitted real mats to about
+    +-20-30 %; this mat is one random draw of only 8 fibres (mat_seed 1-8: -28.5, +3.8, -22.3,
+    -16.9, -20.5, -9.2, -8.9, -25.2 %, mean -16 %; a thin, uneven mat plausibly lets the flow
+    bypass fibres), and the 5 um cells at the fibres are 6 % low against 2.5 um ones (seed 1: -24.5 %).
+    Measured: 26585 cells; in the first transit 24 of 200 captured (18 on fibres, 6 on particles),
+    143 through the outlet, 33 still moving (the full run: all settled by 0.61 s, 24 captured);
+    36 s on one core (mesh 5.3 s, clean flow 4.4 s, coupled 23.3 s; 44 s beside another job)."""
+    t0 = time.perf_counter()
+    res = run_case("fibreMat", tmp_path / "run", "outside_particles=2", "max_transits=1")
+    wall = time.perf_counter() - t0
+    phases = ", ".join(f"{k} {v:.1f} s" for k, v in res["timings_s"].items())
+    print(f"fibreMat run: {wall:.1f} s wall, phases {phases}; {res['cells']} cells")
+    case = tmp_path / "run" / "case"
+    check_mesh = (tmp_path / "run" / "mesh" / "log.checkMesh").read_text()
+    check("checkMesh of the snapped mat: 'Mesh OK.' (1 = yes)", 1,
+          int(res["mesh_ok"] and "\nMesh OK." in check_mesh), 0)
+    accounted = res["in_domain_moving"] + res["captured"] + res["escaped_outlet"] + res["through_inlet"] + \
+        res["removed_outside"]
+    check("fibre mat: particles conserved (injected vs accounted)", res["injected"], accounted, 0)
+    check("fibre mat: particles inside fibres, removed and counted", 2, res["removed_outside"], 0)
+    check("fibre mat: particles injected", 202, res["injected"], 0)
+    dp = np.array([p for _, p in res["pressure_drop_series"]])
+    check("fibre mat: pressure drop finite (non-finite count)", 0, int((~np.isfinite(dp)).sum()), 0)
+    # the cloud's momentum feedback lowers it a little (-1.3 % measured) before deposits raise it
+    check("fibre mat: smallest dp over the clean mat's (>= 0.95)", 1.0,
+          min(1.0, dp.min() / res["clean_pressure_drop_pa"]), 0.05)
+    check("fibre mat: captured on the fibres (at least 1)", 1, min(1, res["on_fibre"]), 0)
+    check("fibre mat: clean pressure drop vs Davies [Pa]", res["reference_clean_pressure_drop_pa"],
+          res["clean_pressure_drop_pa"], 0.35, rel=True)
+    print(f"captured {res['captured']} (on fibres {res['on_fibre']}, agglomerated {res['agglomerated']}), escaped "
+          f"{res['escaped_outlet']}, moving {res['in_domain_moving']}; efficiency {res['efficiency']:.3f}; "
+          f"dp rise x{res['pressure_drop_rise']:.4f}")
+    frames = res["vtk"]["particles"]
+    assert frames and all(Path(f).exists() for f in frames), "VTK particle frames missing"
+    assert any(Path(res["vtk"]["fields"]).rglob("*.vt*")), "foamToVTK wrote no field files"
+    assert (tmp_path / "run" / "plugging.png").exists()
+    assert (case / "fibres_dem.stl").exists()
+
+
+def default_closed_stl(path):
+    """The default scene's generated mat as a closed STL (fibres reaching past the side faces)."""
+    case = CASES["fibreMat"]
+    return write_fibre_stl(generated_mat(case.derive(resolve(case.parameters, []))), path)
+
+
+def open_stl(tmp_path):
+    tris = read_stl_triangles(default_closed_stl(tmp_path / "closed.stl"))
+    # triangles 0, 2, 4: pieces 0, 2, 4 of one facet column, no shared vertex: 9 open edges
+    return write_stl(tmp_path / "open fibres.stl", np.delete(tris, [0, 2, 4], axis=0), "fibre"), \
+        r"surface is not closed: 9 open edges"
+
+
+def short_stl(tmp_path):
+    tris = read_stl_triangles(default_closed_stl(tmp_path / "closed.stl"))
+    centre = np.array([0.0, 1e-4, 1e-4])
+    shrunk = centre + (tris - centre) * np.array([1.0, 0.5, 0.5])      # closed, but the fibres end inside
+    return write_stl(tmp_path / "short fibres.stl", shrunk, "fibre"), r"does not close the domain: piece 1 of 8"
+
+
+@pytest.mark.unit
+@pytest.mark.parametrize("make", [open_stl, short_stl], ids=["open", "not_closing_the_domain"])
+def test_bad_stl_is_refused(tmp_path, make):
+    """A user STL that is not closed, or whose fibres do not reach the side faces: exit code 2 with
+    the file named, before anything runs; an earlier results.json in --out stays as it was (even
+    with --overwrite: the check comes first)."""
+    stl, message = make(tmp_path)
+    out = tmp_path / "run"
+    out.mkdir()
+    earlier = json.dumps({"case": "fibreMat", "earlier": True})
+    (out / "results.json").write_text(earlier)
+    res = run_launcher("run", "fibreMat", "--out", out, "--overwrite", "--set", f"stl={stl}")
+    assert res.returncode == 2, res.stdout + res.stderr
+    assert str(Path(stl).resolve()) in res.stderr and "'stl'" in res.stderr, res.stderr
+    assert re.search(message, res.stderr), res.stderr
+    assert (out / "results.json").read_text() == earlier
+    assert sorted(p.name for p in out.iterdir()) == ["results.json"], "the refused run wrote into --out"
