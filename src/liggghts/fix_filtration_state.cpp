@@ -58,7 +58,20 @@ void FixFiltrationState::init()
 
 int FixFiltrationState::setmask()
 {
-  return PRE_INITIAL_INTEGRATE | POST_INTEGRATE | PRE_FINAL_INTEGRATE;
+  return PRE_INITIAL_INTEGRATE | POST_INTEGRATE | PRE_FORCE | PRE_FINAL_INTEGRATE;
+}
+
+// Ghost copies (other ranks, periodic images) get their state here, after a re-neighbouring has
+// made new ones and before the pair contacts read it: a stale "immobilised" copy would capture a
+// mobile particle in mid-flow.
+void FixFiltrationState::pre_force(int)
+{
+  state->do_forward_comm();
+}
+
+void FixFiltrationState::setup_pre_force(int vflag)
+{
+  pre_force(vflag);
 }
 
 // The first half step of a run uses the forces of its set-up, which no pre_final_integrate has

@@ -30,6 +30,8 @@ public:
   void init();
   void pre_initial_integrate();
   void post_integrate();
+  void pre_force(int);
+  void setup_pre_force(int);
   void pre_final_integrate();
   double compute_vector(int n);
 

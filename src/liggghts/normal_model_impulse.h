@@ -74,6 +74,12 @@ public:
     return i_held ? atom->rmass[sidata.j] : atom->rmass[sidata.i];
   }
 
+  bool bothHeld(const SurfacesIntersectData &sidata) const
+  {
+    return state && state->vector_atom[sidata.i] == Filtration::IMMOBILISED
+        && state->vector_atom[sidata.j] == Filtration::IMMOBILISED;
+  }
+
   double stressStrainExponent() { return 1.0; }
 
   void surfacesIntersect(SurfacesIntersectData &sidata, ForceData &i_forces, ForceData &j_forces)
@@ -85,6 +91,14 @@ public:
     // A fresh contact has zero history; a real overlap is always > 0 here.
     if (first_overlap <= 0.0 && sidata.computeflag && sidata.shearupdate)
       first_overlap = sidata.deltan;
+    // Two immobilised particles exert nothing on each other (both are held, paper 2.4): an
+    // overlap push-back between them would be counted against F_stick as a blow-off force.
+    if (!sidata.is_wall && bothHeld(sidata)) {
+      if (sidata.computeflag && sidata.shearupdate) first_overlap = sidata.deltan;
+      sidata.Fn = 0.0;
+      sidata.kn = sidata.kt = sidata.gamman = sidata.gammat = 0.0;
+      return;
+    }
     const double d0 = first_overlap > 0.0 ? first_overlap : sidata.deltan;
 
     const double vn = sidata.vn;                        // < 0: approaching
