@@ -215,3 +215,47 @@ def blow_off_velocity(sticking_force, mu, particle_diameter, angle):
 def stokes_number(rho_p, d_p, U, mu, d_f):
     """Stk = rho_p d_p^2 U / (18 mu d_f)."""
     return rho_p * d_p * d_p * U / (18.0 * mu * d_f)
+
+
+def glide_stop_sine(eta, kappa):
+    """Fibre adhesion in a uniform flow (paper Eq. 17-18, Stokes drag, inertia included): sin of
+    the largest angle phi_c from the upstream stagnation line at which a particle arriving on a
+    straight path comes to rest on the fibre.
+
+    E = 0 removes the normal velocity at impact, so the particle starts gliding at U sin(phi0);
+    with times in tau, speeds in U: dv/ds = sin(phi) - eta cos(phi) - v (drag less the friction
+    eta of the external pressing force U cos(phi)), dphi/ds = kappa v, kappa = U tau/(a + r_p).
+    It stops when v reaches 0 (where tan(phi) <= eta); once tan(phi) > eta and v grows it glides
+    round. kappa -> 0 gives tan(phi_c) = eta. RK4 in s, bisection on phi0 to 1e-12.
+    """
+    if eta <= 0.0:
+        return 0.0
+
+    def stops(phi0):
+        phi, v, ds = phi0, math.sin(phi0), 0.01
+        rhs = lambda p, u: (kappa * u, math.sin(p) - eta * math.cos(p) - u)
+        while True:
+            if v <= 0.0:
+                return True
+            dv = math.sin(phi) - eta * math.cos(phi) - v
+            if phi >= 0.5 * math.pi or (dv > 0.0 and math.tan(phi) > eta):
+                return False
+            k1 = rhs(phi, v)
+            k2 = rhs(phi + 0.5 * ds * k1[0], v + 0.5 * ds * k1[1])
+            k3 = rhs(phi + 0.5 * ds * k2[0], v + 0.5 * ds * k2[1])
+            k4 = rhs(phi + ds * k3[0], v + ds * k3[1])
+            phi += ds / 6 * (k1[0] + 2 * k2[0] + 2 * k3[0] + k4[0])
+            v += ds / 6 * (k1[1] + 2 * k2[1] + 2 * k3[1] + k4[1])
+
+    lo, hi = 0.0, math.atan(eta)
+    while hi - lo > 1e-12:
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if stops(mid) else (lo, mid)
+    return math.sin(lo)
+
+
+def glide_stop_capture_fraction(fibre_radius, particle_radius, release_half_width, eta, stopping_distance):
+    """Fraction of straight-path particles that come to rest on a fibre of the adhesion model
+    (glide_stop_sine; stopping_distance = U tau): (a + r_p) sin(phi_c) / release_half_width."""
+    R = fibre_radius + particle_radius
+    return min(1.0, R * glide_stop_sine(eta, stopping_distance / R) / release_half_width)

@@ -1,5 +1,6 @@
 """Scene registry: each module defines one Case; `run` looks cases up here by name."""
 from ..params import UsageError
+from .agglomeration import CASE as AGGLOMERATION
 from .blow_off import CASE as BLOW_OFF
 from .channel import CASE as CHANNEL
 from .channel_fibre import CASE as CHANNEL_FIBRE
@@ -11,7 +12,7 @@ from .fibre_cell import CASE as FIBRE_CELL
 from .fibre_mat import CASE as FIBRE_MAT
 from .single_fibre import CASE as SINGLE_FIBRE
 
-CASES = {c.name: c for c in (BLOW_OFF, CHANNEL, CHANNEL_FIBRE, CHANNEL_PARTICLES, DARCY_BLOCK, DEPOSIT_LAYER, FIBRE_ARRAY, FIBRE_CELL, FIBRE_MAT,
+CASES = {c.name: c for c in (AGGLOMERATION, BLOW_OFF, CHANNEL, CHANNEL_FIBRE, CHANNEL_PARTICLES, DARCY_BLOCK, DEPOSIT_LAYER, FIBRE_ARRAY, FIBRE_CELL, FIBRE_MAT,
                                      SINGLE_FIBRE)}
 
 

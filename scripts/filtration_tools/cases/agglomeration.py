@@ -1,0 +1,388 @@
+"""agglomeration: DEM only. A particle stream builds agglomerates on a fibre, then the flow is
+raised step by step (the paper's Fig. 5 deposits, then the blowOff experiment on them).
+
+One fibre (axis z, wall type 2) at the origin in a uniform flow along x (fix filtration/drag,
+flow uniform), in a box of width W across the flow (y) and `depth` along the fibre (z). A
+cloud of non-overlapping particles starts upstream at the fluid velocity; in a uniform flow the
+paths are straight lines, so a centre passing within a + r_p of the axis meets the fibre: the
+fraction (a + r_p)/h of centres released uniformly over |y| <= h (exact interception,
+references.straight_line_capture_fraction).
+
+Sides (`sides`): walls (default; frictionless impulse planes, type 3, no cohesion: nothing
+sticks on them; centres released at least r_p from them, h = W/2 - r_p) or periodic (one fibre
+of an infinite row spaced W apart, h = W/2). The default is walls because fix filtration/state
+communicates the particle state to ghost atoms only after the forces of a step: on every
+re-neighbouring step the pair loop reads stale states of periodic images (fix property/atom has
+no border communication), and a mobile particle touching a stale "immobilised" image is captured
+in mid-flow (measured: agglomerates that never touched the fibre grow behind it). Walls have no
+ghost atoms on one rank.
+
+Contacts: `fibre_model` fibre (cohesion fibre: Eq. 17-18 glide friction; a particle arriving at
+angle phi from the stagnation line comes to rest when tan(phi) < eta, less an inertia correction,
+references.glide_stop_sine; the barrier F_stick holds it afterwards) or capture (capture on
+touch); particle pairs `gran model impulse tangential off cohesion capture`: a mobile particle
+touching an immobilised one is immobilised (deposits grow as agglomerates, dendrites). Two
+mobile particles collide with elasticity E and do not stick.
+
+Phase 1 deposits the cloud at flow U. Phase 2 raises the flow by `growth` per stage of
+`stage_steps` steps up to U_max (fix_modify drag velocity), the time step following the flow so
+that every step moves a particle `step_fraction` radii. After each stage the scene records the
+counts of fix filtration/state and a dump, from which it counts the deposits touching the fibre,
+those held only by other particles, and agglomerates without contact to the fibre (floating).
+
+What the models allow (src/liggghts): only an immobilised particle touching a `cohesion fibre`
+wall can be released (tangential external force > F_stick, by drag or an impact). A particle
+immobilised by another particle and not touching the fibre is held for ever (cohesion capture is
+an infinite barrier and fix filtration/state holds it unconditionally) and passes no force to
+its support (held particles have their forces cancelled). Agglomerates are therefore never
+blown off as a whole: base particles on the fibre are released one by one at their own drag
+balance, and what was held by them stays where it is, in the flow (floating_particles).
+
+The fibre model needs dt <= tau (tau = rho_p d_p^2/(18 mu)): with stiffer drag the exact
+exponential drag update scales every contact force by tau/dt, so a gliding particle is not
+stopped by the fibre and passes through it (measured: dt = 10 tau, oil). Hence air by default.
+"""
+import math
+import random
+from pathlib import Path
+
+from .. import references
+from ..params import Param, UsageError, fraction, positive
+from .base import Case, RunFailed, run_dem
+
+PARAMETERS = [
+    positive("fibre_diameter", 2.0e-5, "m", "fibre diameter d_f"),
+    positive("particle_diameter", 2.0e-6, "m", "particle diameter d_p"),
+    positive("rho_p", 2500.0, "kg/m^3", "particle density"),
+    positive("mu", 1.8e-5, "Pa s", "dynamic viscosity (default air)"),
+    Param("rho_f", 1.2, "kg/m^3", "fluid density (particle Reynolds number)", lo=0.0),
+    positive("width", 6.0e-5, "m", "width W across the flow (walls at y = +-W/2, or the fibre spacing)"),
+    positive("depth", 2.0e-5, "m", "length along the fibre axis"),
+    Param("sides", "walls", "", "sides across (y) and along (z) the fibre: walls (frictionless impulse "
+          "planes) or periodic (stale ghost states, see the scene notes)", choices=("walls", "periodic")),
+    Param("n_particles", 1000, "1", "particles in the cloud", lo=1),
+    Param("cloud_solid_fraction", 0.1, "1", "solid fraction of the cloud (sets its length)", lo=0.0, hi=0.3,
+          lo_open=True),
+    positive("U", 0.02, "m/s", "flow during deposition (phase 1)"),
+    positive("U_max", 1.0, "m/s", "flow of the last stage (phase 2)"),
+    positive("growth", 1.1, "1", "flow growth per stage (> 1)"),
+    Param("stage_steps", 200, "1", "DEM steps per stage of phase 2", lo=1),
+    Param("fibre_model", "fibre", "", "fibre contact: fibre (friction, F_stick, blow-off) or capture (on touch)",
+          choices=("fibre", "capture")),
+    Param("fibre_friction", 0.5, "1", "glide friction eta_fp (fibre_model=fibre)", lo=0.0),
+    Param("sticking_force", 1.0e-10, "N", "sticking barrier F_stick (fibre_model=fibre)", lo=0.0),
+    fraction("elasticity", 0.0, "normal elasticity E of all impacts (Eq. 16, 20)"),
+    Param("collisions", True, "-", "particle-particle contacts (agglomeration only with them)"),
+    Param("step_fraction", 0.1, "1", "distance moved per step at the flow of the phase, in particle radii",
+          lo=0.0, hi=1.0, lo_open=True),
+    Param("seed", 1, "1", "random seed of the cloud", lo=0),
+]
+
+GAP = 2.0            # clear distance between the cloud front and the fibre surface, in d_p
+DOWNSTREAM = 3.0     # outlet plane behind the fibre surface, in d_p
+CONTACT_TOL = 1e-9   # relative slack of the contact distance tests (contacts have overlap > 0)
+
+
+def derive(v):
+    e = dict(v)
+    d_f, d_p = v["fibre_diameter"], v["particle_diameter"]
+    a, r_p = 0.5 * d_f, 0.5 * d_p
+    if v["growth"] <= 1.0:
+        raise UsageError(f"parameter 'growth' = {v['growth']:g} must exceed 1")
+    if v["U_max"] <= v["U"]:
+        raise UsageError(f"parameter 'U_max' = {v['U_max']:g} m/s must exceed U = {v['U']:g} m/s")
+    if v["width"] <= d_f + 2 * d_p:
+        raise UsageError(f"parameter 'width' = {v['width']:g} m must exceed fibre_diameter + 2 particle_diameter "
+                         f"= {d_f + 2 * d_p:g} m (the release band must be wider than the fibre's)")
+    if v["depth"] < 4 * d_p:
+        raise UsageError(f"parameter 'depth' = {v['depth']:g} m must be at least 4 particle_diameter = {4 * d_p:g} m")
+    e["stages"] = math.ceil(math.log(v["U_max"] / v["U"]) / math.log(v["growth"]) - 1e-9)
+    e["relaxation_time"] = v["rho_p"] * d_p**2 / (18 * v["mu"])
+    e["dt"] = v["step_fraction"] * r_p / v["U"]
+    e["dt_over_relaxation_time"] = e["dt"] / e["relaxation_time"]
+    if v["fibre_model"] == "fibre" and e["dt_over_relaxation_time"] > 1.0:
+        raise UsageError(f"fibre_model=fibre needs dt <= tau, but dt = step_fraction r_p/U = {e['dt']:.3g} s is "
+                         f"{e['dt_over_relaxation_time']:.3g} tau (tau = rho_p d_p^2/(18 mu) = "
+                         f"{e['relaxation_time']:.3g} s): stiff drag lets gliding particles pass through the fibre; "
+                         "lower step_fraction, raise U, particle_diameter or rho_p, lower mu, or use "
+                         "fibre_model=capture")
+    e["particle_reynolds_number_max"] = v["rho_f"] * v["U_max"] * d_p / v["mu"]
+    if e["particle_reynolds_number_max"] > 1.0:
+        raise UsageError(f"U_max, mu, rho_f: particle Reynolds number {e['particle_reynolds_number_max']:.3g} at "
+                         "U_max exceeds 1 (the scene's drag is Stokes drag)")
+    periodic = v["sides"] == "periodic"
+    e["release_half_width"] = 0.5 * v["width"] - (0.0 if periodic else r_p)
+    release_depth = v["depth"] - (0.0 if periodic else d_p)
+    e["cloud_length"] = v["n_particles"] * math.pi / 6 * d_p**3 / (
+        v["cloud_solid_fraction"] * 2 * e["release_half_width"] * release_depth)
+    # particles per cross-section, in projected particle areas: the deposit's thickness scale
+    e["areal_dose"] = v["n_particles"] * math.pi * r_p**2 / (v["width"] * v["depth"])
+    e["x_front"] = -(a + GAP * d_p + r_p)                      # foremost centre
+    e["x_back"] = e["x_front"] - e["cloud_length"]
+    e["x_inlet"] = e["x_back"] - 2 * d_p                       # removal planes
+    e["x_outlet"] = a + DOWNSTREAM * d_p
+    travel = e["x_outlet"] - e["x_back"] + math.pi * (a + r_p)   # the last particle, gliding round the fibre
+    e["deposit_steps"] = math.ceil(1.2 * travel / (v["step_fraction"] * r_p) / v["stage_steps"]) * v["stage_steps"]
+    e["interception_fraction"] = references.straight_line_capture_fraction(a, r_p, e["release_half_width"])
+    e["glide_stop_fraction"] = references.glide_stop_capture_fraction(
+        a, r_p, e["release_half_width"], v["fibre_friction"], v["U"] * e["relaxation_time"])
+    e["blow_off_velocity_90deg"] = references.blow_off_velocity(v["sticking_force"], v["mu"], d_p, 0.5 * math.pi)
+    return e
+
+
+class Grid:
+    """Hash grid of cell size >= `cell` over the cross-section of the box; periodic in y and z
+    for periodic sides. neighbours(p) yields the indices stored in the 27 cells around p."""
+
+    def __init__(self, e, cell):
+        self.periodic = e["sides"] == "periodic"
+        self.W, self.depth = e["width"], e["depth"]
+        self.cell = cell
+        self.ny, self.nz = max(1, int(self.W // cell)), max(1, int(self.depth // cell))
+        self.cy, self.cz = self.W / self.ny, self.depth / self.nz
+        self.cells = {}
+
+    def key(self, p):
+        j = min(int((p[1] + 0.5 * self.W) // self.cy), self.ny - 1)
+        k = min(int(p[2] // self.cz), self.nz - 1)
+        return math.floor(p[0] / self.cell), j, k
+
+    def add(self, p, index):
+        self.cells.setdefault(self.key(p), []).append(index)
+
+    def neighbours(self, p):
+        i, j, k = self.key(p)
+        seen = set()
+        for dj in (-1, 0, 1):
+            for dk in (-1, 0, 1):
+                jj, kk = j + dj, k + dk
+                if self.periodic:
+                    jj, kk = jj % self.ny, kk % self.nz
+                if (jj, kk) in seen:          # fewer than 3 cells across: the same cell twice
+                    continue
+                seen.add((jj, kk))
+                for di in (-1, 0, 1):
+                    yield from self.cells.get((i + di, jj, kk), ())
+
+    def distance2(self, p, q):
+        dy, dz = p[1] - q[1], p[2] - q[2]
+        if self.periodic:
+            dy = abs(dy) % self.W
+            dz = abs(dz) % self.depth
+            dy, dz = min(dy, self.W - dy), min(dz, self.depth - dz)
+        return (p[0] - q[0]) ** 2 + dy * dy + dz * dz
+
+
+def cloud(e):
+    """Non-overlapping random centres over [x_back, x_front] x the release cross-section
+    (|y| <= h; z within [0, depth), or at least r_p from the z walls), by rejection."""
+    d, W, depth = e["particle_diameter"], e["width"], e["depth"]
+    periodic = e["sides"] == "periodic"
+    h = e["release_half_width"]
+    z0, z1 = (0.0, depth) if periodic else (0.5 * d, depth - 0.5 * d)
+    rng = random.Random(e["seed"])
+    grid, points = Grid(e, d), []
+    for _ in range(200 * e["n_particles"]):
+        if len(points) == e["n_particles"]:
+            break
+        p = (rng.uniform(e["x_back"], e["x_front"]), rng.uniform(-h, h), rng.uniform(z0, z1))
+        if periodic:
+            p = (p[0], min(p[1], 0.5 * W * (1 - 1e-12)), min(p[2], depth * (1 - 1e-12)))
+        if any(grid.distance2(p, points[q]) < d * d for q in grid.neighbours(p)):
+            continue
+        grid.add(p, len(points))
+        points.append(p)
+    if len(points) < e["n_particles"]:
+        raise UsageError(f"n_particles {e['n_particles']}: only {len(points)} fit into the cloud at solid fraction "
+                         f"{e['cloud_solid_fraction']:g}; lower cloud_solid_fraction")
+    return sorted(points)
+
+
+def read_dump(path):
+    lines = Path(path).read_text().splitlines()
+    head = next(k for k, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
+    names = lines[head].split()[2:]
+    return [dict(zip(names, map(float, l.split()))) for l in lines[head + 1:] if l.strip()]
+
+
+def agglomerates(rows, e):
+    """Immobilised particles of a dump as agglomerates: connected components of particles in
+    contact (centres closer than 2 r_p), returned as lists of rows, and per row whether it
+    touches the fibre (centre closer than a + r_p to the axis)."""
+    a, r_p = 0.5 * e["fibre_diameter"], 0.5 * e["particle_diameter"]
+    held = [r for r in rows if r["f_filtrationState"] == 2]
+    pos = [(r["x"], r["y"], r["z"]) for r in held]
+    parent = list(range(len(pos)))
+
+    def find(i):
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    grid = Grid(e, 2 * r_p)
+    for i, p in enumerate(pos):
+        grid.add(p, i)
+    reach2 = (2 * r_p * (1 + CONTACT_TOL)) ** 2
+    for i, p in enumerate(pos):
+        for j in grid.neighbours(p):
+            if j > i and grid.distance2(p, pos[j]) < reach2:
+                ri, rj = find(i), find(j)
+                if ri != rj:
+                    parent[ri] = rj
+    comps = {}
+    for i in range(len(pos)):
+        comps.setdefault(find(i), []).append(i)
+    touch = [math.hypot(p[0], p[1]) < (a + r_p) * (1 + CONTACT_TOL) for p in pos]
+    return [[held[i] for i in c] for c in comps.values()], {id(held[i]): touch[i] for i in range(len(held))}
+
+
+def deposits(rows, e, U):
+    """Deposit statistics of one dump at flow U (see agglomerates). free_above_balance counts
+    the deposits on the fibre that the model must have released: touching the fibre alone (no
+    other immobilised particle in contact), where friction cannot hold them (tan(phi) > eta) and
+    the tangential Stokes drag 3 pi mu d_p U sin(phi) exceeds F_stick (fibre_model=fibre)."""
+    a, r_p = 0.5 * e["fibre_diameter"], 0.5 * e["particle_diameter"]
+    comps, touch = agglomerates(rows, e)
+    held = [r for c in comps for r in c]
+    beta = 3 * math.pi * e["mu"] * e["particle_diameter"]
+    free_above = 0
+    if e["fibre_model"] == "fibre":
+        for c in comps:
+            if len(c) != 1 or not touch[id(c[0])]:
+                continue
+            r = c[0]
+            phi = math.atan2(abs(r["y"]), -r["x"])
+            if phi < 0.5 * math.pi and math.tan(phi) > e["fibre_friction"] and \
+                    beta * U * math.sin(phi) > e["sticking_force"]:
+                free_above += 1
+    sizes = sorted((len(c) for c in comps), reverse=True)
+    floating = [c for c in comps if not any(touch[id(r)] for r in c)]
+    histogram = {}
+    for s in sizes:
+        histogram[s] = histogram.get(s, 0) + 1
+    n, on_fibre = len(held), sum(touch.values())
+    height = max((math.hypot(r["x"], r["y"]) - a - r_p for r in held), default=0.0)
+    return {
+        "immobilised": n,
+        "touching_fibre": on_fibre,
+        "held_by_particles_only": n - on_fibre,
+        "captured_by_particle": sum(1 for r in held if r["f_filtrationCapturedBy"] == 1),
+        "agglomerates": len(sizes),
+        "largest_agglomerate": sizes[0] if sizes else 0,
+        "mean_agglomerate_size": n / len(sizes) if sizes else 0.0,
+        "agglomerate_size_histogram": [[s, histogram[s]] for s in sorted(histogram)],
+        "floating_agglomerates": len(floating),
+        "floating_particles": sum(len(c) for c in floating),
+        "deposit_height_dp": height / e["particle_diameter"],
+        "free_above_balance": free_above,
+    }
+
+
+def non_finite(rows):
+    return sum(1 for r in rows for k in ("x", "y", "z", "vx", "vy", "vz") if not math.isfinite(r[k]))
+
+
+def contacts(e):
+    """The deck's contact models (included again at every stage: fresh contact histories)."""
+    lines = ["pair_style gran model impulse tangential off cohesion capture\npair_coeff * *\n" if e["collisions"]
+             else "pair_style none\n",
+             "fix fibre all wall/gran model impulse tangential off cohesion {} primitive type 2 zcylinder {!r} 0.0 0.0\n"
+             .format(e["fibre_model"], 0.5 * e["fibre_diameter"])]
+    return "".join(lines)
+
+
+def deck_variables(e, out):
+    W = e["width"]
+    return {"xlo": e["x_inlet"] - 2 * e["particle_diameter"], "xhi": e["x_outlet"] + 2 * e["particle_diameter"],
+            "x_in": e["x_inlet"], "x_out": e["x_outlet"], "ylo": -0.5 * W, "yhi": 0.5 * W, "depth": e["depth"],
+            "periodic": int(e["sides"] == "periodic"),
+            "a": 0.5 * e["fibre_diameter"], "r_p": 0.5 * e["particle_diameter"], "rho_p": e["rho_p"],
+            "mu": e["mu"], "rho_f": e["rho_f"], "E": e["elasticity"], "eta": e["fibre_friction"],
+            "F_stick": e["sticking_force"], "U0": e["U"], "growth": e["growth"], "stages": e["stages"],
+            "steps": e["stage_steps"], "deposit_steps": e["deposit_steps"], "dt0": e["dt"],
+            "step_length": e["step_fraction"] * 0.5 * e["particle_diameter"],
+            "particles": str(out / "particles.lmp"), "contacts": str(out / "contacts.lmp"),
+            "record": str(out / "stages.dat"),
+            "dump": str(out / "dumps" / "stage.*.dump")}
+
+
+def execute(e, out_dir, launch):
+    out = Path(out_dir)
+    (out / "dumps").mkdir(exist_ok=True)
+    for old in (out / "dumps").glob("stage.*.dump"):
+        old.unlink()
+    for old in ("stages.dat", "vmax.dat"):
+        (out / old).unlink(missing_ok=True)
+    (out / "particles.lmp").write_text("".join(f"create_atoms 1 single {x!r} {y!r} {z!r} units box\n"
+                                               for x, y, z in cloud(e)))
+    (out / "contacts.lmp").write_text(contacts(e))
+    dem = run_dem("agglomeration", deck_variables(e, out), ["injected"], out_dir, launch)
+    injected = int(round(dem["injected"]))
+    rows = [l.split() for l in (out / "stages.dat").read_text().splitlines() if l.strip()]
+    if len(rows) != e["stages"] + 1:
+        raise RunFailed(f"{len(rows)} stage records in stages.dat, expected {e['stages'] + 1}")
+    by_step = {int(p.name.split(".")[1]): p for p in (out / "dumps").glob("stage.*.dump")}
+    stages, bad = [], 0
+    for row in rows:
+        k, step = int(row[0]), int(row[1])
+        mobile, gliding, held, by_particle, by_fibre, inlet, outlet, atoms = (int(round(float(x))) for x in row[4:12])
+        if step not in by_step:
+            raise RunFailed(f"no dump of stage {k} (step {step}) in {out / 'dumps'}")
+        dump = read_dump(by_step[step])
+        bad += non_finite(dump)
+        dep = deposits(dump, e, float(row[2]))
+        stages.append({"stage": k, "U": float(row[2]), "dt": float(row[3]), "mobile": mobile, "gliding": gliding,
+                       "immobilised": held, "captured_by_particle": by_particle, "captured_by_fibre": by_fibre,
+                       "touching_fibre": dep["touching_fibre"], "held_by_particles_only": dep["held_by_particles_only"],
+                       "floating_particles": dep["floating_particles"], "agglomerates": dep["agglomerates"],
+                       "largest_agglomerate": dep["largest_agglomerate"],
+                       "free_above_balance": dep["free_above_balance"], "escaped": outlet, "through_inlet": inlet,
+                       "in_domain": atoms, "lost": injected - atoms - outlet - inlet,
+                       **({"deposit": dep} if k in (0, int(rows[-1][0])) else {})})
+    first, last = stages[0], stages[-1]
+    # the largest speed of every step, with the flow of its stage
+    speed = [tuple(map(float, l.split())) for l in (out / "vmax.dat").read_text().splitlines()
+             if l.strip() and not l.startswith("#")]
+    bad += sum(1 for v, _, total in speed if not (math.isfinite(v) and math.isfinite(total)))
+    finite = [(v, U) for v, U, _ in speed if math.isfinite(v)]
+    vmax, U_at = max(finite, default=(0.0, e["U"]))
+    captured = first["immobilised"]
+    # blow-off: the first stage whose flow leaves fewer deposits touching the fibre
+    blow_off = next((s["U"] for s in stages[1:] if s["touching_fibre"] < first["touching_fibre"]), None)
+    return {
+        "injected": injected,
+        "captured": captured,
+        "captured_on_fibre": first["captured_by_fibre"],
+        "agglomerated": first["captured_by_particle"],
+        "escaped": first["escaped"],
+        "through_inlet": first["through_inlet"],
+        "in_domain_mobile": first["mobile"] + first["gliding"],
+        "in_domain": first["in_domain"],
+        "lost": max(abs(s["lost"]) for s in stages),
+        "capture_fraction": captured / injected,
+        "capture_fraction_stderr": references.binomial_stderr(captured / injected, injected),
+        "fibre_capture_fraction": first["captured_by_fibre"] / injected,
+        "agglomerated_fraction": first["captured_by_particle"] / captured if captured else 0.0,
+        "reference_interception_fraction": e["interception_fraction"],
+        "reference_glide_stop_fraction": e["glide_stop_fraction"],
+        "deposit": first["deposit"],
+        "final_deposit": last["deposit"],
+        "first_blow_off_velocity": blow_off,
+        "reference_blow_off_velocity_90deg": e["blow_off_velocity_90deg"],
+        "blown_off": last["escaped"] - first["escaped"] + last["through_inlet"] - first["through_inlet"],
+        "final": {k: last[k] for k in ("U", "immobilised", "touching_fibre", "held_by_particles_only",
+                                      "floating_particles", "escaped", "through_inlet", "in_domain")},
+        "stages": stages,
+        "free_above_balance": max(s["free_above_balance"] for s in stages),
+        "non_finite_values": bad,
+        "max_speed": vmax,
+        "max_speed_flow": U_at,
+        "max_speed_over_flow": max((v / U for v, U in finite), default=0.0),
+        "dem_steps": e["deposit_steps"] + e["stages"] * e["stage_steps"],
+        "dumps": str(out / "dumps"),
+    }
+
+
+CASE = Case("agglomeration", "DEM only: a particle stream agglomerating on a fibre, then blown at a flow raised "
+            "step by step", PARAMETERS, derive, execute)
