@@ -1,5 +1,5 @@
 """Fluid force on particles (fix filtration/drag): exact stiff-drag integration, terminal
-velocities of each drag law at its own fixed point, law selection."""
+velocities of each drag law at its own fixed point and at the paperSwitch jump, law selection."""
 import math
 import re
 
@@ -88,6 +88,35 @@ def test_terminal_velocity_at_law_fixed_point(tmp_path, check, law, Re):
     rc, out, _ = run_deck(tmp_path, deck(5 * tau, 400, law=law, U=0.0, g=g, every=400, d=d))
     assert rc == 0, out
     check(f"{law} terminal velocity at Re={Re:g} [m/s]", -vt, thermo_rows(out)[-1][2], 1e-6, rel=True)
+
+
+@pytest.mark.validate
+@pytest.mark.parametrize("ratio", [0.3, 1.0, 3.0, 100.0])
+def test_settling_holds_at_the_drag_jump(tmp_path, check, ratio):
+    """paperSwitch jumps upwards at Re 4 (phi 1 -> 1.49). Gravity whose Stokes terminal Re is 5
+    lies between the drags just below and just above the jump: no speed balances it, and the
+    particle must hold at Re 4 (Filippov). Without that the two laws alternated step by step:
+    Re 4.25 at dt/tau 1, 4.64 at 3 and the Stokes 5.00 at 100 (positions). Checked on the velocity
+    at the end and on the displacement over the last steps, within 1e-6 of Re 4."""
+    d = 1e-3
+    g, _ = fixed_point_gravity(lambda Re: 1.0, 5.0, d)
+    tau = RHO_P * d * d / (18 * MU)
+    dt, steps = ratio * tau, max(400, int(60 / ratio))
+    text = deck(dt, steps, law="paperSwitch", U=0.0, g=g, every=1, d=d)
+    text = text.replace("variable vy equal vy[1]", "variable vy equal vy[1]\nvariable py equal y[1]")
+    text = text.replace("thermo_style custom step v_vx v_vy",
+                        "thermo_style custom step v_vx v_vy v_py\nthermo_modify format float %.15g")
+    rc, out, _ = run_deck(tmp_path, text)
+    assert rc == 0, out
+    rows = [tuple(map(float, m.groups())) for m in
+            re.finditer(r"^\s*(\d+)\s+(\S+)\s+(\S+)\s+(\S+)\s*$", out, re.M)]
+    to_re = RHO_F * d / MU
+    check(f"terminal Re at the Re 4 jump (velocity), dt/tau={ratio:g}", 4.0, -rows[-1][2] * to_re, 4e-6)
+    w_s = 4.0 * MU / (RHO_F * d)
+    window = max(1, min(len(rows) // 2, int(0.5 / (w_s * dt))))   # less than half the periodic box
+    k = len(rows) - 1 - window
+    speed = -(rows[-1][3] - rows[k][3]) / ((rows[-1][0] - rows[k][0]) * dt)
+    check(f"terminal Re at the Re 4 jump (displacement), dt/tau={ratio:g}", 4.0, speed * to_re, 4e-6)
 
 
 @pytest.mark.unit

@@ -66,6 +66,16 @@ inline double dragCorrection(DragLaw law, double Re)
   return 1.0;
 }
 
+//- Re of the law's upward jumps. A steady force F with phi_below 3 pi mu d w_s < F < phi_above
+//  3 pi mu d w_s (w_s the jump's relative speed) is balanced by no relative speed on either side:
+//  the particle holds at the jump (Filippov), see fix filtration/drag.
+inline std::vector<double> dragJumps(DragLaw law)
+{
+  if (law == DragLaw::paperSwitch) return {4.0, 6000.0};
+  if (law == DragLaw::schillerNaumann) return {1000.0};
+  return {};
+}
+
 //- Drag coefficient C_w(Re) (for reports; infinite at Re = 0)
 inline double dragCoefficient(DragLaw law, double Re)
 {

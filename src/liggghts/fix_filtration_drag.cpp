@@ -158,27 +158,57 @@ void FixFiltrationDrag::halfStep(bool subtract_previous)
     const double *Fp = coupled ? fluidForce->array_atom[i] : NULL;   // auxiliary-point pressure force
     const bool held = state && state->vector_atom[i] == Filtration::IMMOBILISED;
     if (dragCoefficient) dragCoefficient->vector_atom[i] = beta;
-    for (int k = 0; k < 3; ++k) {
-      // forces this fix adds besides drag: buoyancy and the coupling layer's fluid force
-      const double Fextra = -rho_f * volume * g_buoyancy[k] + (Fp ? Fp[k] : 0.0);
-      double Fdrag = 0.0;
-      if (held) {
-        // held in place: the fluid force is the steady drag (the exponential update is for a
-        // particle free to relax; held, it would be limited to m u/h and underrate blow-off)
-        Fdrag = beta * rel[k];
-      } else if (beta > 0.0) {
-        const double tau = m / beta;
-        const double a_other = (Fo[k] + Fextra) / m;
-        const double Ue = uf[k] + tau * a_other;
-        // drag taking v to Ue + (v - Ue) exp(-h/tau) in the coming half kick, with the others
-        Fdrag = m * (-std::expm1(-h / tau) * (Ue - v[i][k]) / h - a_other);
+    double Fextra[3], Fdrag[3] = {0.0, 0.0, 0.0};
+    for (int k = 0; k < 3; ++k)   // forces this fix adds besides drag: buoyancy, the coupling layer's fluid force
+      Fextra[k] = -rho_f * volume * g_buoyancy[k] + (Fp ? Fp[k] : 0.0);
+    if (held) {
+      // held in place: the fluid force is the steady drag (the exponential update is for a
+      // particle free to relax; held, it would be limited to m u/h and underrate blow-off)
+      for (int k = 0; k < 3; ++k) Fdrag[k] = beta * rel[k];
+    } else if (beta > 0.0) {
+      const double tau = m / beta;
+      double a_other[3], vnew[3];
+      for (int k = 0; k < 3; ++k) {
+        a_other[k] = (Fo[k] + Fextra[k]) / m;
+        // v goes to Ue + (v - Ue) exp(-h/tau) in the coming half kick, with the other forces
+        const double Ue = uf[k] + tau * a_other[k];
+        vnew[k] = v[i][k] - std::expm1(-h / tau) * (Ue - v[i][k]);
       }
-      f[i][k] = Fo[k] + Fextra + Fdrag;
-      drag[i][k] = Fextra + Fdrag;
-      if (dragImpulse) dragImpulse->array_atom[i][k] += Fdrag * h;
+      holdAtDragJump(d, m, uf, a_other, rel, vnew);
+      for (int k = 0; k < 3; ++k) Fdrag[k] = m * ((vnew[k] - v[i][k]) / h - a_other[k]);
+    }
+    for (int k = 0; k < 3; ++k) {
+      f[i][k] = Fo[k] + Fextra[k] + Fdrag[k];
+      drag[i][k] = Fextra[k] + Fdrag[k];
+      if (dragImpulse) dragImpulse->array_atom[i][k] += Fdrag[k] * h;
     }
   }
   MPI_Allreduce(&local_maxRe, &maxRe, 1, MPI_DOUBLE, MPI_MAX, world);
+}
+
+// At an upward jump of the law (dragJumps) with an external force between the drags just below
+// and just above it, no relative speed balances the force: a half kick crossing the jump's speed
+// w_s, or starting on it, ends on it (the velocity moves along its update to |u_f - v| = w_s),
+// so the particle holds at the jump instead of chattering between the two laws.
+void FixFiltrationDrag::holdAtDragJump(double d, double m, const double *uf, const double *a_other,
+                                       const double *rel, double *vnew) const
+{
+  const double F = m * std::sqrt(a_other[0] * a_other[0] + a_other[1] * a_other[1] + a_other[2] * a_other[2]);
+  const double w = std::sqrt(rel[0] * rel[0] + rel[1] * rel[1] + rel[2] * rel[2]);
+  double r[3];
+  for (int k = 0; k < 3; ++k) r[k] = uf[k] - vnew[k];
+  const double w_new = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+  for (double Re_s : Filtration::dragJumps(law)) {
+    const double w_s = Re_s * mu / (rho_f * d);
+    const double stokes = 3.0 * M_PI * mu * d * w_s;
+    const double below = stokes * Filtration::dragCorrection(law, Re_s * (1.0 - 1e-12));
+    const double above = stokes * Filtration::dragCorrection(law, Re_s);
+    const bool held_there = std::abs(w - w_s) <= 1e-9 * w_s;      // held at the jump before
+    if (!(below < F && F < above) || w_new <= 0.0) continue;
+    if (!held_there && (w - w_s) * (w_new - w_s) >= 0.0) continue;
+    for (int k = 0; k < 3; ++k) vnew[k] = uf[k] - r[k] * (w_s / w_new);
+    return;
+  }
 }
 
 void FixFiltrationDrag::pre_final_integrate()

@@ -7,7 +7,11 @@
    integrated exactly: each half kick of the velocity-Verlet step gets the force that takes
    u_p to U_e + (u_p - U_e) exp(-h/tau), h = dt/2, U_e = u_f + tau a_other, the exact solution
    of du/dt = (u_f - u)/tau + a_other for the other forces of the step held constant. Any
-   dt/tau is stable and relaxation and terminal velocities are reproduced; the force is still
+   dt/tau is stable and relaxation and terminal velocities are reproduced (exactly for a
+   constant phi; phi(Re) is frozen over each half kick, first order in dt otherwise). Where the
+   law jumps upwards (paperSwitch at Re 4 and 6000) and a steady force lies between the drags
+   just below and just above, the particle holds at the jump's speed (no speed balances the
+   force; before, it chattered between the laws, 25 % off at dt/tau 100). The force is still
    one force per step (the paper's rule), evaluated after all other forces (pre_final_integrate)
    and again with the updated velocity before the next position update (pre_initial_integrate).
 
@@ -60,6 +64,10 @@ private:
   double maxRe;           // largest particle Reynolds number of the last evaluation
 
   void halfStep(bool subtract_previous);
+
+  void holdAtDragJump(double d, double m, const double *uf, const double *a_other, const double *rel,
+
+                      double *vnew) const;
 };
 
 }  // namespace LAMMPS_NS
