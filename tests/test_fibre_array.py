@@ -53,6 +53,10 @@ def test_large_particles_plug_the_array(tmp_path, check):
     check("d_p over the cells at the fibre", 4.0, res["parameters"]["size_ratio"], 1e-9)
     check("particles placed inside the fibres, removed and counted", 2, res["removed_outside"], 0)
     check("efficiency of the plugged array (>= 0.75)", 1.0, res["efficiency"], 0.25)
+    # the series is quasi-steady: at the end it matches the flow solved to steady through the
+    # final deposits (flow_iterations 10: -7e-6 measured; 3: -5e-3, 1: -0.14)
+    check("dp at the end against the steady flow through the final deposits", res["settled_pressure_drop_pa"],
+          res["pressure_drop_pa"], 1e-3, rel=True)
     rise = res["pressure_drop_rise"]
     assert rise > 5, f"a plugged cross-section must raise the pressure drop (x{rise:.3g})"
     # cake regime: dp(t) against captured(t) over the second half of the rise is a straight line

@@ -25,7 +25,6 @@ from pathlib import Path
 from ..meshing.fibre_cell import FibreCell, array_block_mesh_dict
 from ..params import Param, UsageError, positive
 from .base import Case, RunFailed
-from .channel_fibre import next_prime
 from .flow_common import FLUID, solver_parameters
 from .foam import (latest_time, prepare_case, read_parameters, read_pressure_drop, run_app, run_solver,
                    set_parameters)
@@ -55,7 +54,8 @@ PARAMETERS = [
     *DEPOSIT,
     Param("resolution", 8, "1", "cells along each quarter of a fibre and radially", lo=4),
     positive("steps_per_radius", 10.0, "1", "fluid samples (coupling intervals) per fibre-radius transit a/U"),
-    Param("flow_iterations", 3, "1", "PIMPLE iterations of the flow per coupling interval", lo=1),
+    Param("flow_iterations", 10, "1", "PIMPLE iterations of the flow per coupling interval (the series' lag "
+          "behind the deposits at the end, pressure_drop_lag: 1: -14 %, 3: -0.5 %, 10: -7e-6)", lo=1),
     positive("max_transits", 4.0, "1", "longest run, in domain transit times at U"),
     Param("frames", 10, "1", "VTK frames (particles and fields) per domain transit time", lo=1),
     Param("seed", 1, "1", "cloud positions", lo=0),
@@ -118,7 +118,7 @@ def cloud(e, x0, x1, h):
     """Non-overlapping random centres in [x0, x1] x [-h, h) x [0, depth) (periodic in y and z),
     by rejection on a hash grid of cell size d_p."""
     d, depth = e["particle_diameter"], e["depth"]
-    rng = random.Random(next_prime(10007 + e["seed"]))
+    rng = random.Random(10008 + e["seed"])       # one stream per seed (next_prime merged seeds 1 and 2)
     grid, points = {}, []
     key = lambda p: (int(p[0] // d), int((p[1] + h) // d), int(p[2] // d))
     ny, nz = max(1, int(2 * h // d)), max(1, int(depth // d))
@@ -214,7 +214,7 @@ def execute(e, out_dir, launch):
                           "steadyTolerance": 0, "writeInterval": e["frame_intervals"]})
     fix_purge(case)
     run_solver(case, launch, log="filtrationFoam.coupled")                 # phase 2: the cloud
-    return outputs(case, e, t0, stopped=end < full)
+    return with_settled_flow(outputs(case, e, t0, stopped=end < full), case, e, launch)
 
 
 def resume(e, out_dir, launch):
@@ -230,7 +230,24 @@ def resume(e, out_dir, launch):
         raise UsageError(f"resume: {case} has no written coupled state (liggghts/{latest}.restart)")
     set_parameters(case, {"endTime": t0 + e["intervals"] * e["coupling_interval"]})
     run_solver(case, launch, log=f"filtrationFoam.coupled.{latest}")
-    return outputs(case, e, t0, stopped=False)
+    return with_settled_flow(outputs(case, e, t0, stopped=False), case, e, launch)
+
+
+def with_settled_flow(out, case, e, launch):
+    """Phase 3 of a finished run: the deposits of the end frozen, the flow solved to steady. Each
+    coupling interval iterates the flow only `flow_iterations` times, so the coupled series lags
+    behind the deposits; pressure_drop_lag is that lag at the end, the series' own error there."""
+    if out["stopped"]:
+        return out
+    t = float(latest_time(case))
+    dt = solver_parameters(e, e["spacing"])["deltaT"]
+    set_parameters(case, {"coupling": "none", "startFrom": "latestTime", "deltaT": dt,
+                          "endTime": t + dt * e["max_steps"], "steadyTolerance": e["steady_tolerance"],
+                          "writeInterval": e["max_steps"]})
+    run_solver(case, launch, log="filtrationFoam.settled")
+    settled = read_pressure_drop(case)[-1][1]
+    return {**out, "settled_pressure_drop_pa": settled,
+            "pressure_drop_lag": (out["pressure_drop_pa"] - settled) / settled}
 
 
 def coupled_solution(case, iterations):
