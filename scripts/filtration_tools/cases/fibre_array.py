@@ -145,7 +145,6 @@ def periodic_distance(p, q, wy, wz):
 
 
 def write_deck(case, e):
-    from ..paths import DECKS
     s, h, a = e["spacing"], 0.5 * e["spacing"], 0.5 * e["fibre_diameter"]
     x_in = -h - e["upstream_length"]
     walls = case / "fibres.lmp"
@@ -156,20 +155,27 @@ def write_deck(case, e):
     inside_fibres = [((k % e["n_fibres"]) * s, 0.0, 0.5 * e["depth"]) for k in range(e["outside_particles"])]
     e["positions"] = cloud(e, x_in + margin, -h - CLEAR_LENGTH * s, h) + inside_fibres
     atoms.write_text("".join(f"create_atoms 1 single {x!r} {y!r} {z!r} units box\n" for x, y, z in e["positions"]))
-    (case / "VTK").mkdir(exist_ok=True)
-    pair = "gran model impulse tangential off cohesion capture" if e["collisions"] else "none"
-    every = e["series_intervals"] * e["coupling_steps"]
-    dump_every = e["frame_intervals"] * e["coupling_steps"]
-    variables = {"injected": len(e["positions"]), "xlo": x_in, "xhi": x_in + e["domain_length"], "ylo": -h, "yhi": h, "depth": e["depth"],
-                 "r_p": 0.5 * e["particle_diameter"], "rho_p": e["rho_p"], "mu": e["mu"], "rho_f": e["rho_f"],
-                 "e": e["elasticity"], "dt": e["dem_dt"], "skin": 0.5 * e["particle_diameter"], "pair": pair,
-                 "walls": str(walls), "particles": str(atoms), "every": every, "series": str(case / "series.dat"),
-                 "dump_every": dump_every, "dump": str(case / "particles" / "particles.*.dump")}
+    variables = {"injected": len(e["positions"]), "xlo": x_in, "xhi": x_in + e["domain_length"], "ylo": -h, "yhi": h,
+                 "depth": e["depth"], "r_p": 0.5 * e["particle_diameter"], "skin": 0.5 * e["particle_diameter"],
+                 "walls": str(walls), "particles": str(atoms)}
+    return write_plugging_deck(case, "fibreArray", e, variables)
+
+
+def write_plugging_deck(case, name, e, variables):
+    """case/in.NAME: the scene's variables and those every plugging deck shares (particles, fluid,
+    contacts, series and dumps), then liggghts_input/in.NAME."""
+    from ..paths import DECKS
+    shared = {"rho_p": e["rho_p"], "mu": e["mu"], "rho_f": e["rho_f"], "e": e["elasticity"], "dt": e["dem_dt"],
+              "pair": "gran model impulse tangential off cohesion capture" if e["collisions"] else "none",
+              "every": e["series_intervals"] * e["coupling_steps"], "series": str(case / "series.dat"),
+              "dump_every": e["frame_intervals"] * e["coupling_steps"],
+              "dump": str(case / "particles" / "particles.*.dump")}
     (case / "particles").mkdir(exist_ok=True)
+    (case / "VTK").mkdir(exist_ok=True)
     head = "".join(f'variable {k} string "{v}"\n' if isinstance(v, str) else f"variable {k} equal {v!r}\n"
-                   for k, v in variables.items())
-    deck = case / "in.fibreArray"
-    deck.write_text(head + (DECKS / "in.fibreArray").read_text())
+                   for k, v in {**variables, **shared}.items())
+    deck = case / f"in.{name}"
+    deck.write_text(head + (DECKS / f"in.{name}").read_text())
     return deck
 
 

@@ -48,7 +48,7 @@ from .. import references
 from ..meshing import fibre_mat as fm
 from ..params import Param, UsageError, positive
 from .base import Case, RunFailed
-from .fibre_array import DEPOSIT, cloud, coupled_solution, fix_purge, outputs
+from .fibre_array import DEPOSIT, cloud, coupled_solution, fix_purge, outputs, write_plugging_deck
 from .flow_common import FLUID, solver_parameters
 from .foam import (latest_time, prepare_case, read_internal_field, read_pressure_drop, run_app, run_solver,
                    set_parameters)
@@ -297,7 +297,6 @@ def derive(v):
 
 def write_deck(case, e, wall_stl, inside):
     """in.fibreMat with the run's variables, and the cloud's create_atoms lines."""
-    from ..paths import DECKS
     d, r = e["particle_diameter"], 0.5 * e["particle_diameter"]
     W = e["width"]
     # fibre_array.cloud draws in [x0, x1] x [-h, h) x [0, depth), periodic: over the inner square
@@ -307,20 +306,9 @@ def write_deck(case, e, wall_stl, inside):
     points = [(x, y + 0.5 * inner + r, z + r) for x, y, z in points] + inside
     atoms = case / "particles.lmp"
     atoms.write_text("".join(f"create_atoms 1 single {x!r} {y!r} {z!r} units box\n" for x, y, z in points))
-    pair = "gran model impulse tangential off cohesion capture" if e["collisions"] else "none"
-    variables = {"xlo": 0.0, "xhi": e["length"], "width": W, "r_p": r, "rho_p": e["rho_p"], "mu": e["mu"],
-                 "rho_f": e["rho_f"], "e": e["elasticity"], "dt": e["dem_dt"], "skin": r, "pair": pair,
-                 "stl": str(wall_stl), "particles": str(atoms),
-                 "every": e["series_intervals"] * e["coupling_steps"], "series": str(case / "series.dat"),
-                 "dump_every": e["frame_intervals"] * e["coupling_steps"],
-                 "dump": str(case / "particles" / "particles.*.dump")}
-    (case / "particles").mkdir(exist_ok=True)
-    (case / "VTK").mkdir(exist_ok=True)
-    head = "".join(f'variable {k} string "{v}"\n' if isinstance(v, str) else f"variable {k} equal {v!r}\n"
-                   for k, v in variables.items())
-    deck = case / "in.fibreMat"
-    deck.write_text(head + (DECKS / "in.fibreMat").read_text())
-    return deck
+    variables = {"xlo": 0.0, "xhi": e["length"], "width": W, "r_p": r, "skin": r, "stl": str(wall_stl),
+                 "particles": str(atoms)}
+    return write_plugging_deck(case, "fibreMat", e, variables)
 
 
 def mesh(e, mat, mesh_case):
