@@ -34,6 +34,7 @@ Coupler::Coupler(DemHost &dem, FluidField &fluid, const CouplingSettings &settin
   if (!(settings.mu > 0.0)) throw std::invalid_argument("coupling: mu must be > 0");
   if (settings.demStepsPerInterval < 1) throw std::invalid_argument("coupling: demStepsPerInterval must be >= 1");
   apNormals_ = auxiliaryPointNormals(settings.apPoints);
+  apAntipodes_ = auxiliaryPointAntipodes(apNormals_);
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &nprocs_);
   Vec3 lo, hi;
@@ -55,14 +56,14 @@ std::vector<int> Coupler::ranksHolding(const Vec3 &lo, const Vec3 &hi) const
   return ranks;
 }
 
-std::vector<Coupler::PointSample> Coupler::resolve(const std::vector<PointQuery> &queries, bool pressure) const
+std::vector<Coupler::PointSample> Coupler::resolve(const std::vector<PointQuery> &queries, int asked) const
 {
   auto sampleAt = [&](const PointQuery &q, long cell) {
     const Vec3 x = {q.x[0], q.x[1], q.x[2]};
-    const Vec3 u = fluid_.velocity(cell, x);
-    return PointSample{rank_, cell, u, pressure ? fluid_.pressure(cell, x) : 0.0, fluid_.cellSize(cell)};
+    return PointSample{rank_, cell, fluid_.velocity(cell, x), asked & withPressure ? fluid_.pressure(cell, x) : 0.0,
+                       asked & withStress ? fluid_.stressDivergence(cell, x) : Vec3{0, 0, 0}, fluid_.cellSize(cell)};
   };
-  std::vector<PointSample> result(queries.size(), PointSample{-1, -1, {0, 0, 0}, 0.0, 0.0});
+  std::vector<PointSample> result(queries.size(), PointSample{-1, -1, {0, 0, 0}, 0.0, {0, 0, 0}, 0.0});
   std::vector<std::vector<PointQuery>> requests(nprocs_);
   for (size_t k = 0; k < queries.size(); ++k) {
     const Vec3 x = {queries[k].x[0], queries[k].x[1], queries[k].x[2]};
@@ -76,21 +77,22 @@ std::vector<Coupler::PointSample> Coupler::resolve(const std::vector<PointQuery>
   }
   // every rank takes part in the exchange, also with nothing to ask
   std::vector<int> from;
-  const std::vector<PointQuery> asked = exchangeWithRanks(comm_, requests, &from);
+  const std::vector<PointQuery> wanted = exchangeWithRanks(comm_, requests, &from);
   std::vector<std::vector<PointValue>> replies(nprocs_);
-  for (size_t k = 0; k < asked.size(); ++k) {
-    const long cell = fluid_.locate({asked[k].x[0], asked[k].x[1], asked[k].x[2]}, -1);
+  for (size_t k = 0; k < wanted.size(); ++k) {
+    const long cell = fluid_.locate({wanted[k].x[0], wanted[k].x[1], wanted[k].x[2]}, -1);
     if (cell < 0) continue;
-    const PointSample s = sampleAt(asked[k], cell);
-    replies[from[k]].push_back({asked[k].slot, cell, {s.u[0], s.u[1], s.u[2]}, s.p, s.cellSize});
+    const PointSample s = sampleAt(wanted[k], cell);
+    replies[from[k]].push_back(
+        {wanted[k].slot, cell, {s.u[0], s.u[1], s.u[2]}, s.p, {s.f[0], s.f[1], s.f[2]}, s.cellSize});
   }
   std::vector<int> owner;
   const std::vector<PointValue> answered = exchangeWithRanks(comm_, replies, &owner);
   for (size_t k = 0; k < answered.size(); ++k) {
     PointSample &s = result[answered[k].slot];
     if (s.rank >= 0) continue;                       // the first owner found wins
-    s = {owner[k], answered[k].cell, {answered[k].u[0], answered[k].u[1], answered[k].u[2]}, answered[k].p,
-         answered[k].cellSize};
+    const PointValue &a = answered[k];
+    s = {owner[k], a.cell, {a.u[0], a.u[1], a.u[2]}, a.p, {a.f[0], a.f[1], a.f[2]}, a.cellSize};
   }
   return result;
 }
@@ -116,24 +118,28 @@ void Coupler::exchange()
     fresh[i] = owner < 0;
     centres[i] = {i, owner == rank_ ? cell : -1, {x[i][0], x[i][1], x[i][2]}};
   }
-  std::vector<PointSample> centre = resolve(centres, false);
+  const PressureForce model = settings_.pressureForce;
+  const int askedAtCentre = model == PressureForce::paper ? withPressure
+                            : model == PressureForce::undisturbedStress ? withStress : velocityOnly;
+  std::vector<PointSample> centre = resolve(centres, askedAtCentre);
   std::vector<PointQuery> retry;
   for (int i = 0; i < n; ++i)
     if (centre[i].rank < 0) {
       x[i] = dem_.position(i);
       retry.push_back({i, centres[i].hint, {x[i][0], x[i][1], x[i][2]}});
     }
-  const std::vector<PointSample> here = resolve(retry, false);   // collective, also when empty
+  const std::vector<PointSample> here = resolve(retry, askedAtCentre);   // collective, also when empty
   for (size_t k = 0; k < retry.size(); ++k) centre[retry[k].slot] = here[k];
 
   // 2. auxiliary points of the particles larger than apThreshold cells (where their centre is)
   std::vector<PointQuery> points;
   std::vector<int> firstPoint(n, -1);
+  std::vector<char> deposited(n, 0);   // a deposit: its resistance (and load) are the Darcy term's
   const int M = static_cast<int>(apNormals_.size());
   for (int i = 0; i < n; ++i) {
     const double r = dem_.radius(i);
-    if (centre[i].rank < 0 || 2.0 * r <= settings_.apThreshold * centre[i].cellSize) continue;
-    if (settings_.deposit && dem_.state(i) == IMMOBILISED) continue;   // a deposit: its resistance is Darcy's
+    deposited[i] = settings_.deposit && dem_.state(i) == IMMOBILISED;
+    if (centre[i].rank < 0 || deposited[i] || 2.0 * r <= settings_.apThreshold * centre[i].cellSize) continue;
     firstPoint[i] = static_cast<int>(points.size());
     for (int m = 0; m < M; ++m) {
       const Vec3 &nm = apNormals_[m];
@@ -144,30 +150,43 @@ void Coupler::exchange()
   // collective: ranks without large particles take part with an empty list
   int anyPoints = !points.empty(), everywhere = 0;
   MPI_Allreduce(&anyPoints, &everywhere, 1, MPI_INT, MPI_MAX, comm_);
-  const std::vector<PointSample> ap = everywhere ? resolve(points, true) : std::vector<PointSample>();
+  const std::vector<PointSample> ap = everywhere ? resolve(points, askedAtCentre) : std::vector<PointSample>();
 
   // 3. hand the samples to LIGGGHTS; particles found on no rank are outside the fluid
   std::vector<long> outside;
   withAuxiliaryPoints_ = sampledRemotely_ = 0;
+  const Vec3 G = fluid_.meanPressureGradient();
   std::vector<double> p(M);
+  std::vector<char> inFluid(M);
+  std::vector<Vec3> f;
   for (int i = 0; i < n; ++i) {
     if (centre[i].rank < 0) {
       outside.push_back(dem_.tag(i));
       continue;
     }
+    const double r = dem_.radius(i);
     Vec3 u = centre[i].u, Fp = {0, 0, 0};
-    bool allPoints = firstPoint[i] >= 0;
-    for (int m = 0; allPoints && m < M; ++m) allPoints = ap[firstPoint[i] + m].rank >= 0;
-    if (allPoints) {
-      // a point outside the fluid (inside a wall the particle touches) leaves the centre sample
-      u = {0, 0, 0};
+    f.clear();
+    if (firstPoint[i] >= 0) {
+      Vec3 mean = {0, 0, 0};
       for (int m = 0; m < M; ++m) {
         const PointSample &s = ap[firstPoint[i] + m];
-        for (int k = 0; k < 3; ++k) u[k] += s.u[k] / M;
+        inFluid[m] = s.rank >= 0;
         p[m] = s.p;
+        if (inFluid[m]) f.push_back(s.f);
+        for (int k = 0; k < 3; ++k) mean[k] += s.u[k] / M;
       }
-      Fp = auxiliaryPointPressureForce(dem_.radius(i), apNormals_, p);
-      ++withAuxiliaryPoints_;
+      // the surface average is the drag's (Faxen) only with the whole surface in the fluid;
+      // a particle touching a wall keeps its centre sample
+      if (std::all_of(inFluid.begin(), inFluid.end(), [](char c) { return c != 0; })) {
+        u = mean;
+        ++withAuxiliaryPoints_;
+      }
+      if (model == PressureForce::paper) Fp = paperPressureForce(r, apNormals_, apAntipodes_, p, inFluid, centre[i].p, G);
+    }
+    if (model == PressureForce::undisturbedStress && !deposited[i]) {
+      if (f.empty()) f.push_back(centre[i].f);
+      Fp = undisturbedStressForce(r, f);
     }
     dem_.setSampleOwner(i, centre[i].rank, centre[i].cell);
     dem_.setFluidVelocity(i, u);
@@ -210,7 +229,7 @@ void Coupler::feedback()
     int owner;
     long cell;
     dem_.sampleOwner(i, owner, cell);
-    const Vec3 J = dem_.takeDragImpulse(i);
+    const Vec3 J = dem_.takeFluidImpulse(i);
     if (owner < 0) continue;                          // inserted during the interval: next time
     const Vec3 u = dem_.fluidVelocity(i), v = dem_.velocity(i), x = dem_.position(i);
     const double d = 2.0 * dem_.radius(i);
@@ -240,6 +259,7 @@ void Coupler::feedback()
     for (const SourceItem &it : mine)
       drag.push_back({it.cell, it.beta, {it.u[0], it.u[1], it.u[2]}, {it.D[0], it.D[1], it.D[2]}});
     addParticleMomentumSource(fluid_, drag);
+    fluid_.finishMomentumSource();
   }
   const std::vector<StuckSphere> stuck = exchangeWithRanks(comm_, spheres);
   if (!settings_.deposit) return;

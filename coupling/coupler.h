@@ -8,13 +8,14 @@
                   contains it are asked (owner-based point-to-point, no global arrays). Particles
                   found on no rank are outside the mesh: removed from LIGGGHTS and counted.
                   The owner samples the fluid velocity for the drag fix; particles larger than
-                  apThreshold cells sample M auxiliary points instead (their average velocity
-                  for the drag, -A_hp sum p_i n_i as a pressure force) when all points lie
-                  in the fluid, each sampled on the rank owning it.
+                  apThreshold cells sample M auxiliary points as well, each on the rank owning
+                  it: their average velocity is the drag's (Faxen) when all points lie in the
+                  fluid. The pressure force of the chosen model (core/pressure_force.h) comes
+                  from the same samples, also for particles touching a wall.
      advance():   N DEM steps (the drag fix integrates the stiff drag exactly each step); with a
                   ramp, the frozen flow scaled up every rampEvery intervals
-     feedback():  momentum source from the drag impulse the particles actually received over the
-                  interval, sent to the cell where the particle was sampled (the phases exchange
+     feedback():  momentum source from the fluid impulse (drag and pressure force) the particles
+                  actually received over the interval, sent to the cell where the particle was sampled (the phases exchange
                   exactly opposite momentum), split implicit/explicit with the law's coefficient
                   (immobilised particles are left out when a deposit field carries their
                   resistance as Darcy drag);
@@ -28,6 +29,7 @@
 #include "core/deposit_field.h"
 #include "core/drag_laws.h"
 #include "core/fluid_field.h"
+#include "core/pressure_force.h"
 #include "dem_host.h"
 
 namespace Filtration {
@@ -42,6 +44,7 @@ struct CouplingSettings
   DepositMode depositMode = DepositMode::paper;
   double apThreshold = 1.0;        // d_p / d_cell above which a particle samples auxiliary points
   int apPoints = 48;               // M (multiples of 24: exact for linear pressure)
+  PressureForce pressureForce = PressureForce::undisturbedStress;
   bool releaseAtFluidVelocity = false;   // new particles start with the fluid velocity sampled for them
   // a frozen creeping flow raised step by step (Stokes flow is linear in its driving): every
   // rampEvery intervals the drag fix's fluid velocity is scaled by rampGrowth more (fix_modify
@@ -75,6 +78,7 @@ private:
   int rank_ = 0, nprocs_ = 1;
   std::vector<Vec3> boundsLo_, boundsHi_;   // every rank's mesh part
   std::vector<Vec3> apNormals_;
+  std::vector<int> apAntipodes_;
   long removedOutside_ = 0, withAuxiliaryPoints_ = 0, sampledRemotely_ = 0;
   long intervals_ = 0;
   double flowScale_ = 1.0;
@@ -94,6 +98,7 @@ private:
     long cell;
     double u[3];
     double p;
+    double f[3];
     double cellSize;
   };
   struct PointSample
@@ -102,11 +107,13 @@ private:
     long cell;
     Vec3 u;
     double p;        // only when asked for
+    Vec3 f;          // stress divergence, only when asked for
     double cellSize;
   };
+  enum Asked { velocityOnly = 0, withPressure = 1, withStress = 2 };
   //- Sample every query point on the rank owning it: here first, else the ranks whose bounding
   //  box holds it (collective: every rank calls it, also with no queries).
-  std::vector<PointSample> resolve(const std::vector<PointQuery> &queries, bool pressure) const;
+  std::vector<PointSample> resolve(const std::vector<PointQuery> &queries, int asked) const;
   std::vector<int> ranksHolding(const Vec3 &lo, const Vec3 &hi) const;
 };
 

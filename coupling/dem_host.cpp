@@ -119,7 +119,7 @@ void DemHost::bindProperties()
   state_ = property(STATE_PROPERTY, 1);
   fluidVelocity_ = property("filtrationFluidVelocity", 3);
   fluidForce_ = property("filtrationFluidForce", 3);
-  dragImpulse_ = property("filtrationDragImpulse", 3);
+  fluidImpulse_ = property("filtrationFluidImpulse", 3);
   sampleOwner_ = property("filtrationCouplingCell", 2);
 }
 
@@ -152,9 +152,9 @@ void DemHost::setFluidForce(int i, const Vec3 &F)
   for (int k = 0; k < 3; ++k) a[k] = F[k];
 }
 
-Vec3 DemHost::takeDragImpulse(int i)
+Vec3 DemHost::takeFluidImpulse(int i)
 {
-  double *a = required(dragImpulse_)->array_atom[i];
+  double *a = required(fluidImpulse_)->array_atom[i];
   const Vec3 J = {a[0], a[1], a[2]};
   a[0] = a[1] = a[2] = 0.0;
   return J;

@@ -47,7 +47,7 @@ public:
   void setVelocity(int i, const Vec3 &v);
   void setFluidVelocity(int i, const Vec3 &u);     // needs fix filtration/drag ... flow coupled
   void setFluidForce(int i, const Vec3 &F);        // other fluid force (auxiliary-point pressure)
-  Vec3 takeDragImpulse(int i);                     // drag impulse since the last call, then reset
+  Vec3 takeFluidImpulse(int i);                     // drag impulse since the last call, then reset
   Vec3 fluidVelocity(int i) const;                 // as set by setFluidVelocity
   //- The rank and cell that sampled particle i (travels with it between ranks); rank -1: none
   void setSampleOwner(int i, int rank, long cell);
@@ -74,7 +74,7 @@ private:
   class LAMMPS_NS::FixPropertyAtom *property(const char *name, int ncomponents) const;
   class LAMMPS_NS::FixPropertyAtom *required(class LAMMPS_NS::FixPropertyAtom *p) const;
   class LAMMPS_NS::FixPropertyAtom *state_ = nullptr, *fluidVelocity_ = nullptr, *fluidForce_ = nullptr,
-                                   *dragImpulse_ = nullptr, *sampleOwner_ = nullptr;
+                                   *fluidImpulse_ = nullptr, *sampleOwner_ = nullptr;
 };
 
 }  // namespace Filtration

@@ -51,6 +51,19 @@ inline std::vector<Vec3> auxiliaryPointNormals(int M)
   return n;
 }
 
+//- Index of each normal's antipode (n_j = -n_i; both constructions above hold every antipode).
+inline std::vector<int> auxiliaryPointAntipodes(const std::vector<Vec3> &n)
+{
+  std::vector<int> antipode(n.size(), -1);
+  for (size_t i = 0; i < n.size(); ++i)
+    for (size_t j = 0; j < n.size() && antipode[i] < 0; ++j)
+      if (std::fabs(n[i][0] + n[j][0]) + std::fabs(n[i][1] + n[j][1]) + std::fabs(n[i][2] + n[j][2]) < 1e-12)
+        antipode[i] = static_cast<int>(j);
+  for (int a : antipode)
+    if (a < 0) throw std::logic_error("auxiliary points: a normal without its antipode");
+  return antipode;
+}
+
 //- Pressure force -A_hp sum p_i n_i on a sphere of radius r from pressures p_i at centre + r n_i.
 //  The mean pressure is subtracted first: a uniform pressure has no net force on a closed
 //  surface, and a large absolute level would otherwise only add round-off.

@@ -1,6 +1,8 @@
 /* CartesianField: an analytic fluid on a uniform Cartesian grid, for testing the coupling core
    without OpenFOAM. Velocity and pressure come from functions of position (uniform flow, linear
-   pressure, ...); momentum sources and deposits are stored per cell so tests can sum them.
+   pressure, ...), and so does the stress divergence -grad p + mu lap u - G when the fields are
+   not a creeping flow (without it: zero, as in any Stokes flow); momentum sources and deposits
+   are stored per cell so tests can sum them.
 */
 #ifndef FILTRATION_CARTESIAN_FIELD_H
 #define FILTRATION_CARTESIAN_FIELD_H
@@ -19,10 +21,11 @@ class CartesianField : public FluidField
 public:
   using VelocityFn = std::function<Vec3(const Vec3 &)>;
   using PressureFn = std::function<double(const Vec3 &)>;
+  using StressFn = std::function<Vec3(const Vec3 &)>;
 
   CartesianField(const Vec3 &lo, const Vec3 &hi, const std::array<int, 3> &n, double rho,
-                 VelocityFn u, PressureFn p)
-    : lo_(lo), hi_(hi), n_(n), rho_(rho), u_(std::move(u)), p_(std::move(p)),
+                 VelocityFn u, PressureFn p, StressFn f = nullptr, const Vec3 &G = {0, 0, 0})
+    : lo_(lo), hi_(hi), n_(n), rho_(rho), u_(std::move(u)), p_(std::move(p)), f_(std::move(f)), G_(G),
       Ksp_(n[0] * n[1] * n[2], 0.0), F_(n[0] * n[1] * n[2], Vec3{0, 0, 0}), deposit_(n[0] * n[1] * n[2], 0.0)
   {
     for (int k = 0; k < 3; ++k) {
@@ -43,6 +46,8 @@ public:
   }
   Vec3 velocity(long, const Vec3 &x) const override { return u_(x); }
   double pressure(long, const Vec3 &x) const override { return p_(x); }
+  Vec3 stressDivergence(long, const Vec3 &x) const override { return f_ ? f_(x) : Vec3{0, 0, 0}; }
+  Vec3 meanPressureGradient() const override { return G_; }
   double cellVolume(long) const override { return h_[0] * h_[1] * h_[2]; }
   double cellSize(long c) const override { return std::cbrt(cellVolume(c)); }
   Vec3 cellCentre(long c) const override
@@ -133,6 +138,8 @@ private:
   double rho_;
   VelocityFn u_;
   PressureFn p_;
+  StressFn f_;
+  Vec3 G_;
   std::vector<double> Ksp_;
   std::vector<Vec3> F_;
   std::vector<double> deposit_;

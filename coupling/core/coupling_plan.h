@@ -5,7 +5,8 @@
      momentum feedback on when the particle volume fraction of the domain exceeds
                        `feedbackLoading` (dilute scenes: one-way coupling), or when forced
      deposit field     on when the fluid has a Darcy model (a plugging scene)
-   Checks: the particle CFL max over cells of |u_f| dt / d_cell must stay below `maxCfl`
+   Checks: the particle CFL, the fluid's Courant number at the coupling interval
+   (max over cells of 0.5 dt sum_f |phi_f| / V), must stay below `maxCfl`
    (particles must not skip cells between coupling updates): refused, naming the setting. tau/dt is reported but any
    value is stable (exact drag integration).
 */
@@ -24,7 +25,7 @@ struct SceneFigures
   double minCellSize;           // [m]
   double particleVolume;        // sum over particles [m3]
   double domainVolume;          // [m3]
-  double maxSpeedPerCellSize;   // max over cells of |u_f| / d_cell [1/s]
+  double maxSpeedPerCellSize;   // max over cells of 0.5 sum_f |phi_f| / V (|u_f| / d_cell) [1/s]
   double minRelaxationTime;     // tau = rho_p d^2 / (18 mu) of the smallest particle [s]
   double couplingInterval;      // DEM steps per interval x DEM step [s]
   bool darcyModel;              // the fluid has a Darcy (deposit) model

@@ -22,6 +22,12 @@ public:
   virtual long locate(const Vec3 &x, long hint) const = 0;
   virtual Vec3 velocity(long cell, const Vec3 &x) const = 0;
   virtual double pressure(long cell, const Vec3 &x) const = 0;        // [Pa]
+  //- The flow's stress divergence f = -grad p + mu lap u - G [Pa/m] (= rho Du/Dt in a free
+  //  fluid; about zero in creeping flow), for the undisturbedStress pressure force
+  virtual Vec3 stressDivergence(long cell, const Vec3 &x) const = 0;
+  //- G: the mean pressure gradient that drives a periodic flow and that pressure() leaves out
+  //  [Pa/m]; zero where the boundaries drive the flow
+  virtual Vec3 meanPressureGradient() const = 0;
   virtual double cellVolume(long cell) const = 0;
   virtual double cellSize(long cell) const = 0;                        // cube root of the volume
   virtual Vec3 cellCentre(long cell) const = 0;
@@ -38,6 +44,9 @@ public:
   //- Momentum source of the particles in a cell: -Ksp U + F (kinematic), accumulated.
   virtual void addMomentumSource(long cell, double Ksp, const Vec3 &F) = 0;
   virtual void clearMomentumSource() = 0;
+  //- After the last addMomentumSource, on every rank (an adapter passes the sources to its
+  //  processor patches: the solver's face weights and the undisturbed stress read them there).
+  virtual void finishMomentumSource() {}
   //- The deposit field (depot or solid fraction), rebuilt from scratch each time it changes:
   //  clearDeposit(), setDeposit(cell, value) for each deposit cell, then finishDeposit() (where
   //  an adapter may smooth the field before the solver sees it).

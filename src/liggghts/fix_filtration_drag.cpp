@@ -20,13 +20,13 @@ using namespace FixConst;
 
 namespace {
 constexpr const char *FLUID_VELOCITY = "filtrationFluidVelocity";
-constexpr const char *DRAG_IMPULSE = "filtrationDragImpulse";
+constexpr const char *FLUID_IMPULSE = "filtrationFluidImpulse";
 constexpr const char *FLUID_FORCE = "filtrationFluidForce";
 }
 
 FixFiltrationDrag::FixFiltrationDrag(LAMMPS *lmp, int narg, char **arg)
   : Fix(lmp, narg, arg), law(Filtration::DragLaw::stokes), mu(-1.0), rho_f(-1.0), coupled(false),
-    fluidVelocity(NULL), dragImpulse(NULL), fluidForce(NULL), state(NULL), dragCoefficient(NULL), drag(NULL),
+    fluidVelocity(NULL), fluidImpulse(NULL), fluidForce(NULL), state(NULL), dragCoefficient(NULL), drag(NULL),
     nmax(0), maxRe(0.0)
 {
   const char *usage = "fix filtration/drag law NAME mu MU rho_f RHO flow uniform UX UY UZ|coupled [buoyancy GX GY GZ]";
@@ -90,7 +90,7 @@ void FixFiltrationDrag::post_create()
     return modify->add_fix_property_atom(8 + n, const_cast<char **>(fixarg), style);
   };
   fluidVelocity = vectorProperty(FLUID_VELOCITY, 3, "0");
-  dragImpulse = vectorProperty(DRAG_IMPULSE, 3, "0");
+  fluidImpulse = vectorProperty(FLUID_IMPULSE, 3, "0");
   fluidForce = vectorProperty(FLUID_FORCE, 3, "0");
   // [owner rank, cell] of the last sample; -1: never sampled (a particle new to the coupling)
   vectorProperty("filtrationCouplingCell", 2, "-1");
@@ -178,7 +178,7 @@ void FixFiltrationDrag::halfStep(bool subtract_previous)
     for (int k = 0; k < 3; ++k) {
       f[i][k] = Fall[k] + Fdrag[k];
       drag[i][k] = Fextra[k] + Fdrag[k];
-      if (dragImpulse) dragImpulse->array_atom[i][k] += Fdrag[k] * h;
+      if (fluidImpulse) fluidImpulse->array_atom[i][k] += (Fdrag[k] + fluidForce->array_atom[i][k]) * h;
     }
   }
   MPI_Allreduce(&local_maxRe, &maxRe, 1, MPI_DOUBLE, MPI_MAX, world);
@@ -228,7 +228,7 @@ double FixFiltrationDrag::dragCoefficientOf(int i, const double *uf, double *Re_
 void FixFiltrationDrag::otherFluidForce(int i, double *F) const
 {
   const double d = 2.0 * atom->radius[i], volume = M_PI / 6.0 * d * d * d;
-  const double *Fp = coupled ? fluidForce->array_atom[i] : NULL;   // auxiliary-point pressure force
+  const double *Fp = coupled ? fluidForce->array_atom[i] : NULL;   // the coupling layer's pressure force
   for (int k = 0; k < 3; ++k) F[k] = -rho_f * volume * g_buoyancy[k] + (Fp ? Fp[k] : 0.0);
 }
 

@@ -16,11 +16,14 @@
    and again with the updated velocity before the next position update (pre_initial_integrate).
 
    flow uniform: u_f given; flow coupled: u_f per particle in f_filtrationFluidVelocity, written
-   by the coupling layer, which also reads the drag impulse accumulated per particle in
-   f_filtrationDragImpulse (sum of F_drag h) and resets it, so the fluid gets exactly minus the
-   momentum the particles received; f_filtrationFluidForce (the auxiliary-point pressure force of
-   large particles) is added as a constant force and counted among the step's other forces. Define this fix before fix filtration/state (the state fix must see the
-   drag to decide glide and blow-off); the fix checks it.
+   by the coupling layer; f_filtrationFluidForce (the coupling layer's pressure force,
+   coupling/core/pressure_force.h) is added as a constant force and counted among the step's
+   other forces. The coupling layer reads the fluid impulse accumulated per particle in
+   f_filtrationFluidImpulse (sum of (F_drag + F_pressure) h) and resets it, so the fluid gets
+   exactly minus the momentum the particles received from it. (Buoyancy is not exchanged: it is
+   the hydrostatic part of the pressure, which the kinematic pressure of the solver leaves out.)
+   Define this fix before fix filtration/state (the state fix must see the drag to decide glide
+   and blow-off); the fix checks it.
    Example: fix drag all filtration/drag law stokes mu 0.05 rho_f 850 flow uniform 1e-3 0 0 buoyancy 0 -9.81 0
    fix_modify drag velocity UX UY UZ sets a new uniform flow between runs.
    An immobilised particle (fix filtration/state) is held at rest; it feels the steady drag
@@ -65,8 +68,8 @@ private:
   bool coupled;
   double u_uniform[3], g_buoyancy[3];
   class FixPropertyAtom *fluidVelocity;
-  class FixPropertyAtom *dragImpulse;   // coupled: drag impulse accumulated for the coupling layer
-  class FixPropertyAtom *fluidForce;    // coupled: other fluid force (auxiliary-point pressure)
+  class FixPropertyAtom *fluidImpulse;   // coupled: (drag + pressure force) impulse for the coupling layer
+  class FixPropertyAtom *fluidForce;    // coupled: the coupling layer's pressure force
   class FixPropertyAtom *state;         // fix filtration/state's particle state, if defined
   class FixPropertyAtom *dragCoefficient;   // beta per particle, for the state fix's glide friction
   double **drag;          // force this fix added in the last half step, per local atom

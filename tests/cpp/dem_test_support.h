@@ -31,13 +31,15 @@ inline void coupledDrag(Filtration::DemHost &dem, double mu, double rho_f, doubl
   dem.command("timestep " + std::to_string(dt));
 }
 
-//- Fluid at rest with the linear pressure 2e5 Pa + G.x on the grid [lo, hi] of n cells.
+//- Fluid at rest with the linear pressure 2e5 Pa + G.x on the grid [lo, hi] of n cells, held
+//  by a body force G: its stress divergence -grad p + mu lap u is -G.
 inline Filtration::CartesianField quiescentLinearPressure(const Filtration::Vec3 &lo, const Filtration::Vec3 &hi,
                                                           const std::array<int, 3> &n, double rho_f,
                                                           const Filtration::Vec3 &G)
 {
   return Filtration::CartesianField(lo, hi, n, rho_f, [](const Filtration::Vec3 &) { return Filtration::Vec3{0, 0, 0}; },
-                                    [G](const Filtration::Vec3 &x) { return 2e5 + G[0] * x[0] + G[1] * x[1] + G[2] * x[2]; });
+                                    [G](const Filtration::Vec3 &x) { return 2e5 + G[0] * x[0] + G[1] * x[1] + G[2] * x[2]; },
+                                    [G](const Filtration::Vec3 &) { return Filtration::Vec3{-G[0], -G[1], -G[2]}; });
 }
 
 //- Stokes drag, mu, steps DEM steps per coupling interval, everything else the defaults.

@@ -67,38 +67,155 @@ TEST(Coupler, UniformFlowRelaxationConservationAndRemoval)
     EXPECT_NEAR(fromCells[k], coupler.lastFluidForce()[k], 1e-12 * std::fabs(gained[k]) / (5 * dt) + 1e-30);
 }
 
-// A particle of 4 cells in quiescent fluid with a linear pressure field: auxiliary points give the
-// pressure force -V grad p, and the particle settles at the Stokes velocity -V grad p / (3 pi mu d);
-// a particle smaller than a cell samples no points and stays at rest.
+// A particle of 4 cells in fluid held at rest by a body force against a linear pressure field:
+// auxiliary points give the pressure force -V grad p (paper and undisturbedStress alike), and the
+// particle settles at the Stokes velocity -V grad p / (3 pi mu d). A particle smaller than a cell
+// samples no points: undisturbedStress gives it the same -V grad p from its centre sample, paper
+// nothing (Eq. 22-24 are for auxiliary-point particles).
 TEST(Coupler, AuxiliaryPointsPressureForceOnLargeParticles)
 {
-  const double mu = 0.05, rho_f = 850.0, rho_p = 2500.0, big = 4e-4, small = 5e-5;
-  const Vec3 G = {1e4, -5e3, 2e3};                              // Pa/m
-  const double dt = 10 * rho_p * big * big / (18 * mu);
+  for (PressureForce model : {PressureForce::undisturbedStress, PressureForce::paper}) {
+    const double mu = 0.05, rho_f = 850.0, rho_p = 2500.0, big = 4e-4, small = 5e-5;
+    const Vec3 G = {1e4, -5e3, 2e3};                              // Pa/m
+    const double dt = 10 * rho_p * big * big / (18 * mu);
+    DemHost dem(MPI_COMM_WORLD, {"-log", "none", "-screen", "none"});
+    FiltrationTest::openDeck(dem, "-1e-3", "2e-3");
+    for (const std::string &line :
+         {std::string("create_atoms 1 single 5e-4 5e-4 5e-4 units box"),
+          std::string("create_atoms 1 single 2e-4 8e-4 2e-4 units box"),
+          "set atom 1 diameter " + std::to_string(big) + " density " + std::to_string(rho_p),
+          "set atom 2 diameter " + std::to_string(small) + " density " + std::to_string(rho_p)})
+      dem.command(line);
+    FiltrationTest::coupledDrag(dem, mu, rho_f, dt);
+    CartesianField fluid = FiltrationTest::quiescentLinearPressure({0, 0, 0}, {1e-3, 1e-3, 1e-3}, {10, 10, 10}, rho_f, G);
+    CouplingSettings settings = FiltrationTest::stokesCoupling(mu, 5);
+    settings.pressureForce = model;
+    Coupler coupler(dem, fluid, settings);
+    Vec3 toFluid = {0, 0, 0};
+    for (int interval = 0; interval < 4; ++interval) {
+      coupler.exchange();
+      EXPECT_EQ(coupler.withAuxiliaryPoints(), 1);
+      coupler.advance();
+      coupler.feedback();
+      for (int k = 0; k < 3; ++k) toFluid[k] += coupler.lastFluidForce()[k] * 5 * dem.timestep();
+    }
+    // momentum feedback on: what the particles gained from the fluid (drag and pressure force:
+    // they started at rest and feel nothing else) the fluid lost
+    Vec3 gained = {0, 0, 0};
+    for (int i = 0; i < dem.nLocal(); ++i)
+      for (int k = 0; k < 3; ++k) gained[k] += dem.mass(i) * dem.velocity(i)[k];
+    for (int k = 0; k < 3; ++k) {
+      std::printf("  momentum %d: particles gained %.12e, fluid received %.12e\n", k, gained[k], toFluid[k]);
+      EXPECT_NEAR(gained[k], -toFluid[k], 1e-12 * std::fabs(gained[0]));
+    }
+    for (int i = 0; i < dem.nLocal(); ++i) {
+      const Vec3 v = dem.velocity(i);
+      const double d = 2 * dem.radius(i), V = M_PI / 6 * d * d * d, beta = 3 * M_PI * mu * d;
+      const bool pushed = dem.tag(i) == 1 || model == PressureForce::undisturbedStress;
+      for (int k = 0; k < 3; ++k) {
+        const double expected = pushed ? -V * G[k] / beta : 0.0;
+        std::printf("  model %d particle %ld v[%d] %.12e expected %.12e\n", static_cast<int>(model), dem.tag(i), k,
+                    v[k], expected);
+        // round-off: pressure differences of 2 Pa across the particle on a level of 2e5 Pa
+        EXPECT_NEAR(v[k], expected, 1e-10 * std::fabs(V * G[0] / beta));
+      }
+    }
+  }
+}
+
+namespace {
+
+// One neutrally buoyant sphere of 4 cells at y = 3e-4 in the plane Poiseuille flow
+// u = Uc (1 - ((y - 5e-4)/b)^2) e_x (walls at y = 0 and 1e-3), driven by G_x = mu u'' =
+// -2 mu Uc / b^2, either as the pressure itself (inlet-outlet) or as a periodic case's mean
+// gradient with a uniform periodic pressure. Returns the particle's velocity along x after 20
+// steps of 10 tau (terminal to round-off).
+double poiseuilleSphereVelocity(PressureForce model, bool periodic)
+{
+  const double mu = 0.05, rho_f = 850.0, d = 4e-4, Uc = 1e-3, b = 5e-4;
+  const double Gx = -2 * mu * Uc / (b * b);
+  const double dt = 10 * rho_f * d * d / (18 * mu);
   DemHost dem(MPI_COMM_WORLD, {"-log", "none", "-screen", "none"});
-  FiltrationTest::openDeck(dem, "-1e-3", "2e-3");
-  for (const std::string &line :
-       {std::string("create_atoms 1 single 5e-4 5e-4 5e-4 units box"),
-        std::string("create_atoms 1 single 2e-4 8e-4 2e-4 units box"),
-        "set atom 1 diameter " + std::to_string(big) + " density " + std::to_string(rho_p),
-        "set atom 2 diameter " + std::to_string(small) + " density " + std::to_string(rho_p)})
-    dem.command(line);
+  FiltrationTest::openDeck(dem, "-1e-3", "3e-3");
+  dem.command("create_atoms 1 single 4e-4 3e-4 5e-4 units box");
+  dem.command("set atom 1 diameter " + std::to_string(d) + " density " + std::to_string(rho_f));
   FiltrationTest::coupledDrag(dem, mu, rho_f, dt);
-  CartesianField fluid = FiltrationTest::quiescentLinearPressure({0, 0, 0}, {1e-3, 1e-3, 1e-3}, {10, 10, 10}, rho_f, G);
-  Coupler coupler(dem, fluid, FiltrationTest::stokesCoupling(mu, 5));
+  auto u = [=](const Vec3 &x) { return Vec3{Uc * (1 - (x[1] - b) * (x[1] - b) / (b * b)), 0, 0}; };
+  auto p = [=](const Vec3 &x) { return periodic ? 3e4 : 3e4 + Gx * x[0]; };
+  CartesianField fluid({0, 0, 0}, {2e-3, 1e-3, 1e-3}, {20, 10, 10}, rho_f, u, p, nullptr,
+                       periodic ? Vec3{Gx, 0, 0} : Vec3{0, 0, 0});
+  CouplingSettings settings = FiltrationTest::stokesCoupling(mu, 5);
+  settings.momentumFeedback = false;
+  settings.pressureForce = model;
+  Coupler coupler(dem, fluid, settings);
   for (int interval = 0; interval < 4; ++interval) {
     coupler.exchange();
     EXPECT_EQ(coupler.withAuxiliaryPoints(), 1);
     coupler.advance();
     coupler.feedback();
   }
-  const double V = M_PI / 6 * big * big * big, beta = 3 * M_PI * mu * big;
-  for (int i = 0; i < dem.nLocal(); ++i) {
-    const Vec3 v = dem.velocity(i);
-    for (int k = 0; k < 3; ++k) {
-      const double expected = dem.tag(i) == 1 ? -V * G[k] / beta : 0.0;
-      std::printf("  particle %ld v[%d] %.12e expected %.12e\n", dem.tag(i), k, v[k], expected);
-      EXPECT_NEAR(v[k], expected, 1e-9 * V * 1e4 / beta);
+  return dem.velocity(0)[0];
+}
+
+}  // namespace
+
+// Faxen's law: a free neutrally buoyant sphere in creeping flow moves at u(y_c) + d^2/24 lap u,
+// which undisturbedStress gives (its pressure and viscous parts cancel; the analytic flow is
+// creeping, so its stress divergence is zero and `none` agrees); paper adds -V G / beta =
+// -(d^2/18) lap u, 4/3 of the Faxen slip with the other sign: the sphere overtakes the fluid.
+TEST(Coupler, FaxenVelocityOfALargeSphereInPoiseuilleFlow)
+{
+  const double mu = 0.05, d = 4e-4, Uc = 1e-3, b = 5e-4, y = 3e-4;
+  const double lap = -2 * Uc / (b * b), u_c = Uc * (1 - (y - b) * (y - b) / (b * b));
+  const double faxen = u_c + d * d / 24 * lap, slip = faxen - u_c;
+  const double paper = faxen - M_PI / 6 * d * d * d * (mu * lap) / (3 * M_PI * mu * d);
+  for (bool periodic : {false, true}) {
+    const double vs = poiseuilleSphereVelocity(PressureForce::undisturbedStress, periodic);
+    const double vp = poiseuilleSphereVelocity(PressureForce::paper, periodic);
+    const double vn = poiseuilleSphereVelocity(PressureForce::none, periodic);
+    std::printf("  %s: u(y_c) %.9e, Faxen %.9e (slip %.3e)\n", periodic ? "periodic, mean gradient" : "pressure field",
+                u_c, faxen, slip);
+    std::printf("    undisturbedStress %.9e (error %.2e of the slip), paper %.9e (reference %.9e, slip %.2fx "
+                "Faxen's), none %.9e\n", vs, (vs - faxen) / slip, vp, paper, (vp - u_c) / slip, vn);
+    EXPECT_NEAR(vs, faxen, 1e-9 * std::fabs(slip));
+    EXPECT_NEAR(vp, paper, 1e-9 * std::fabs(slip));
+    EXPECT_NEAR(vn, faxen, 1e-9 * std::fabs(slip));    // creeping flow: none is right as well
+  }
+}
+
+// A large sphere settling in fluid at rest feels exactly its buoyancy -rho_f V g with every model:
+// terminal velocity (rho_p - rho_f) V g / (3 pi mu d).
+TEST(Coupler, SettlingLargeSphereFeelsExactlyItsBuoyancy)
+{
+  const double mu = 0.05, rho_f = 850.0, rho_p = 2500.0, d = 4e-4, g = 9.81;
+  const double dt = 10 * rho_p * d * d / (18 * mu);
+  const double terminal = -(rho_p - rho_f) * d * d * g / (18 * mu);
+  for (PressureForce model : {PressureForce::none, PressureForce::paper, PressureForce::undisturbedStress}) {
+    DemHost dem(MPI_COMM_WORLD, {"-log", "none", "-screen", "none"});
+    FiltrationTest::openDeck(dem, "-1e-3", "2e-3");
+    dem.command("create_atoms 1 single 5e-4 5e-4 6e-4 units box");
+    dem.command("set atom 1 diameter " + std::to_string(d) + " density " + std::to_string(rho_p));
+    dem.command("fix drag all filtration/drag law stokes mu " + std::to_string(mu) + " rho_f " +
+                std::to_string(rho_f) + " flow coupled buoyancy 0 0 -9.81");
+    dem.command("fix gravity all gravity 9.81 vector 0 0 -1");
+    dem.command("fix integrate all nve/sphere");
+    dem.command("timestep " + std::to_string(dt));
+    CartesianField fluid({0, 0, 0}, {1e-3, 1e-3, 1e-3}, {10, 10, 10}, rho_f, [](const Vec3 &) { return Vec3{0, 0, 0}; },
+                         [](const Vec3 &) { return 2e5; });
+    CouplingSettings settings = FiltrationTest::stokesCoupling(mu, 5);
+    settings.momentumFeedback = false;
+    settings.pressureForce = model;
+    Coupler coupler(dem, fluid, settings);
+    for (int interval = 0; interval < 3; ++interval) {
+      coupler.exchange();
+      EXPECT_EQ(coupler.withAuxiliaryPoints(), 1);
+      coupler.advance();
+      coupler.feedback();
     }
+    const Vec3 v = dem.velocity(0);
+    std::printf("  model %d: v_z %.12e, reference %.12e, error %.2e\n", static_cast<int>(model), v[2], terminal,
+                (v[2] - terminal) / terminal);
+    EXPECT_NEAR(v[2], terminal, 1e-12 * std::fabs(terminal));
+    EXPECT_NEAR(v[0], 0.0, 1e-15);
   }
 }
