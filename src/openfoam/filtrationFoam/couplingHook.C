@@ -1,10 +1,12 @@
 #include "couplingHook.H"
 #include "IOdictionary.H"
+#include "fvcSurfaceIntegrate.H"
 #include "Time.H"
 #include "IFstream.H"
 #include "OFstream.H"
 #include "darcyResistance.H"
 #include "foamFluidField.H"
+#include "flowDriver.H"
 #include "coupler.h"
 #include "coupling_plan.h"
 #include "dem_host.h"
@@ -21,7 +23,7 @@ Foam::couplingHook::couplingHook
 (
     const volVectorField& U, const volScalarField& p, const dimensionedScalar& rho,
     const dimensionedScalar& nu, volScalarField& particleKsp, volVectorField& particleForce,
-    darcyResistance& darcy
+    darcyResistance& darcy, const flowDriver& driver
 )
 :
     type_(hookType::none),
@@ -47,6 +49,23 @@ Foam::couplingHook::couplingHook
     catch (const std::invalid_argument& e)
     {
         FatalIOErrorInFunction(dict) << "dragLaw: " << e.what() << exit(FatalIOError);
+    }
+    try
+    {
+        settings.pressureForce = Filtration::pressureForceFromName
+        (
+            dict.getOrDefault<word>("pressureForce", "undisturbedStress")
+        );
+    }
+    catch (const std::invalid_argument& e)
+    {
+        FatalIOErrorInFunction(dict) << "pressureForce: " << e.what() << exit(FatalIOError);
+    }
+    settings.apPoints = dict.getOrDefault<label>("auxiliaryPointCount", settings.apPoints);
+    if (settings.apPoints < 6 || settings.apPoints % 2)
+    {
+        FatalIOErrorInFunction(dict) << "auxiliaryPointCount " << settings.apPoints
+            << " must be even and at least 6 (multiples of 24 are exact for linear pressure)" << exit(FatalIOError);
     }
     const word deposit(dict.getOrDefault<word>("deposit", "none"));
     if (deposit != "none")
@@ -139,9 +158,11 @@ Foam::couplingHook::couplingHook
     }
     reduce(scene.maxParticleDiameter, maxOp<scalar>());
     reduce(scene.particleVolume, sumOp<scalar>());
-    scene.minCellSize = gMin(Foam::cbrt(mesh.V().field()));
+    scene.minCellSize = gMin(foamFluidField::cellSizes(mesh));      // 2D: not the slab's depth
     scene.domainVolume = gSum(mesh.V().field());
-    scene.maxSpeedPerCellSize = gMax(mag(U.primitiveField())/Foam::cbrt(mesh.V().field()));
+    // the Courant rate 0.5 sum_f |phi_f| / V: sum_i |u_i| / h_i on a hex, blind to a 2D slab's depth
+    const surfaceScalarField& phi = mesh.lookupObject<surfaceScalarField>("phi");
+    scene.maxSpeedPerCellSize = gMax(0.5*fvc::surfaceSum(mag(phi))().primitiveField()/mesh.V().field());
     scene.couplingInterval = interval;
     scene.darcyModel = darcy.active();
     Filtration::PlanSettings plan;
@@ -197,9 +218,12 @@ Foam::couplingHook::couplingHook
     }
     fluid_.reset(new foamFluidField
     (
-        U, p, rho.value(), particleKsp, particleForce, darcy.active() ? &darcy.field() : nullptr, interpolation,
-        depositSmoothing
+        U, p, rho.value(), nu, driver, darcy, particleKsp, particleForce, interpolation, depositSmoothing
     ));
+    stressDivergence_ = settings.pressureForce == Filtration::PressureForce::undisturbedStress;
+    Info<< "pressure force: " << dict.getOrDefault<word>("pressureForce", "undisturbedStress")
+        << " (coupling/core/pressure_force.h), " << settings.apPoints << " auxiliary points per large particle"
+        << endl;
     coupler_.reset(new Filtration::Coupler(*dem_, *fluid_, settings));
     coupler_->setRemovedOutside(removedAtRestart_);
 }
@@ -245,7 +269,7 @@ void Foam::couplingHook::beforeFluidStep()
     if (!coupler_) return;
     using clock = std::chrono::steady_clock;
     const auto t0 = clock::now();
-    fluid_->update();
+    fluid_->update(stressDivergence_);
     coupler_->exchange();
     const auto t1 = clock::now();
     coupler_->advance();

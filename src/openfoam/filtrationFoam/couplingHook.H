@@ -15,9 +15,13 @@ Description
         dragLaw               stokes;       // coupling/core/drag_laws.h
         momentumFeedback      auto;         // auto | on | off
         auxiliaryPoints       auto;         // auto (large particles) | off
+        auxiliaryPointCount   48;           // M per large particle (even; multiples of 24 exact)
+        pressureForce         undisturbedStress;  // none | paper | undisturbedStress
+                                            //   (coupling/core/pressure_force.h)
         deposit               paper;        // paper | continuous | none
         depositSmoothing      0;            // [m] smoothing length of the deposit field (0: none)
-        interpolation         cellGradient; // cellGradient | cellPoint (foamFluidField.H)
+        interpolation         cellGradient; // cellGradient | cellQuadratic | cellPoint |
+                                            //   streamFunction (foamFluidField.H)
         // optional
         flow                  solved;       // solved | frozen (one-way through a steady flow)
         releaseVelocity       deck;         // deck | fluid: new particles start at the fluid velocity
@@ -47,6 +51,7 @@ namespace Foam
 {
 
 class darcyResistance;
+class flowDriver;
 class foamFluidField;
 
 class couplingHook
@@ -68,6 +73,7 @@ private:
     fileName results_;
     fileName restartDir_;                // liggghts/ at the case root: <time>.restart, <time>.state
     bool momentumFeedback_ = false, auxiliaryPoints_ = false;   // the coupling plan, for restarts
+    bool stressDivergence_ = false;      // the pressure force model needs the fluid's stress
     long removedAtRestart_ = 0;
 
 public:
@@ -75,7 +81,7 @@ public:
     (
         const volVectorField& U, const volScalarField& p, const dimensionedScalar& rho,
         const dimensionedScalar& nu, volScalarField& particleKsp, volVectorField& particleForce,
-        darcyResistance& darcy
+        darcyResistance& darcy, const flowDriver& driver
     );
     ~couplingHook();
 

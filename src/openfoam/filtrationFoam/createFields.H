@@ -12,6 +12,11 @@ volVectorField U
     mesh
 );
 
+// Fields read from a decomposed case hold face values on processor patches until evaluated; the
+// coupling's gradients (and a frozen flow, never solved again) need the neighbour cell values
+p.correctBoundaryConditions();
+U.correctBoundaryConditions();
+
 #include "createPhi.H"
 
 label pRefCell = 0;
@@ -52,7 +57,15 @@ volVectorField particleForce
     dimensionedVector(dimVelocity/dimTime, Zero)
 );
 
-couplingHook coupling(U, p, rho, nu, particleKsp, particleForce, darcy);
+couplingHook coupling(U, p, rho, nu, particleKsp, particleForce, darcy, driver);
+if (coupling.active())
+{
+    // part of a coupled run's state: the pressure just solved balances this source, and the
+    // pressure force of the next exchange reads it (coupling/core/pressure_force.h); a restart
+    // reads it back
+    particleKsp.writeOpt() = IOobject::AUTO_WRITE;
+    particleForce.writeOpt() = IOobject::AUTO_WRITE;
+}
 
 Info<< "filtrationFoam: darcy " << darcy.modelName() << ", flowDriver " << driver.typeName()
     << ", coupling " << coupling.typeName() << nl << endl;

@@ -3,25 +3,42 @@
 #include "indexedOctree.H"
 #include "leastSquaresGrad.H"
 #include "wallPolyPatch.H"
+#include "darcyResistance.H"
+#include "seriesPressureGradient.H"
 
 const Foam::Enum<Foam::foamFluidField::interpolationType> Foam::foamFluidField::interpolationNames
 ({
     { interpolationType::cellPoint, "cellPoint" },
     { interpolationType::cellGradient, "cellGradient" },
+    { interpolationType::cellQuadratic, "cellQuadratic" },
     { interpolationType::streamFunction, "streamFunction" },
 });
 
 Foam::foamFluidField::foamFluidField
 (
-    const volVectorField& U, const volScalarField& p, scalar rho,
-    volScalarField& Ksp, volVectorField& F, volScalarField* deposit,
+    const volVectorField& U, const volScalarField& p, scalar rho, const dimensionedScalar& nu,
+    const flowDriver& driver, darcyResistance& darcy, volScalarField& Ksp, volVectorField& F,
     interpolationType interpolation, scalar depositSmoothing
 )
 :
-    mesh_(U.mesh()), U_(U), p_(p), rho_(rho), Ksp_(Ksp), F_(F), deposit_(deposit),
+    mesh_(U.mesh()), U_(U), p_(p), rho_(rho), nu_(nu), driver_(driver), darcy_(darcy), Ksp_(Ksp), F_(F),
+    deposit_(darcy.active() ? &darcy.field() : nullptr),
     depositSmoothing_(depositSmoothing), rawDeposit_(mesh_.nCells(), 0),
-    interpolation_(interpolation), cellSize_(Foam::cbrt(mesh_.V().field())), wallFace_(mesh_.nCells(), -1)
+    interpolation_(interpolation), emptyDir_(-1), midPlane_(0), cellSize_(cellSizes(mesh_)),
+    wallFace_(mesh_.nCells(), -1)
 {
+    if (mesh_.nSolutionD() == 2)
+    {
+        const boundBox bb(mesh_.bounds());
+        for (direction d = 0; d < vector::nComponents; ++d)
+        {
+            if (mesh_.solutionD()[d] == -1)
+            {
+                emptyDir_ = d;
+                midPlane_ = 0.5*(bb.min()[d] + bb.max()[d]);
+            }
+        }
+    }
     // cells on a resting no-slip wall: their nearest such wall face
     const vectorField& Cf = mesh_.faceCentres();
     for (const polyPatch& patch : mesh_.boundaryMesh())
@@ -35,11 +52,17 @@ Foam::foamFluidField::foamFluidField
         }
     }
     if (interpolation_ == interpolationType::streamFunction) psi_.reset(new streamFunction2D(U_));
-    update();
+    // built on first use, collectively (tetBasePtIs syncs across processor patches): build them
+    // here on every rank, or the first rank to search a point alone would wait for the others
+    (void)mesh_.tetBasePtIs();
+    (void)mesh_.cellTree();
+    update(false);
 }
 
-void Foam::foamFluidField::update()
+void Foam::foamFluidField::update(bool stressDivergence)
 {
+    // collective (processor patches): every rank calls it with the same flag
+    stress_.reset(stressDivergence ? new volVectorField("couplingStress", undisturbedStress()) : nullptr);
     if (interpolation_ == interpolationType::cellPoint)
     {
         Uint_.reset(new interpolationCellPoint<vector>(U_));
@@ -50,6 +73,71 @@ void Foam::foamFluidField::update()
     gradU_.reset(new volTensorField(fv::leastSquaresGrad<vector>(mesh_).calcGrad(U_, "gradU")));
     gradp_.reset(new volVectorField(fv::leastSquaresGrad<scalar>(mesh_).calcGrad(p_, "gradp")));
     if (psi_) psi_->update(mesh_.lookupObject<surfaceScalarField>("phi"));
+    if (interpolation_ == interpolationType::cellQuadratic)
+    {
+        // grad(U)_ij = d_i u_j: column j is grad u_j, whose gradient is u_j's Hessian
+        hessU_.setSize(vector::nComponents);
+        for (direction j = 0; j < vector::nComponents; ++j)
+        {
+            volVectorField gj
+            (
+                IOobject("gradU" + Foam::name(j), mesh_.time().timeName(), mesh_),
+                mesh_, dimensionedVector(gradU_().dimensions(), Zero), extrapolatedCalculatedFvPatchVectorField::typeName
+            );
+            for (direction i = 0; i < vector::nComponents; ++i)
+            {
+                gj.primitiveFieldRef().replace(i, gradU_().primitiveField().component(3*i + j));
+            }
+            gj.correctBoundaryConditions();
+            hessU_.set(j, new volTensorField(fv::leastSquaresGrad<vector>(mesh_).calcGrad(gj, gj.name())));
+        }
+    }
+}
+
+Foam::tmp<Foam::volVectorField> Foam::foamFluidField::undisturbedStress() const
+{
+    // the solver's momentum terms (UEqn.H, pEqn.H) but inertia, Darcy and particle resistance
+    const volScalarField resistance(darcy_.R(dimensionedScalar("rho", dimDensity, rho_), nuField()) + Ksp_);
+    const volScalarField A(resistance + nu_/sqr(cellSizeField()));
+    return fvc::laplacian(nu_, U_) + fvc::div(nu_*dev2(T(fvc::grad(U_))), "div((nuEff*dev2(T(grad(U)))))")
+        - seriesPressureGradient(p_, resistance, A) + driver_.force();
+}
+
+Foam::tmp<Foam::volScalarField> Foam::foamFluidField::nuField() const
+{
+    return tmp<volScalarField>::New
+    (
+        IOobject("couplingNu", mesh_.time().timeName(), mesh_), mesh_, nu_
+    );
+}
+
+Foam::tmp<Foam::volScalarField> Foam::foamFluidField::cellSizeField() const
+{
+    tmp<volScalarField> h
+    (
+        tmp<volScalarField>::New
+        (
+            IOobject("couplingCellSize", mesh_.time().timeName(), mesh_), mesh_,
+            dimensionedScalar(dimLength, Zero), extrapolatedCalculatedFvPatchScalarField::typeName
+        )
+    );
+    h.ref().primitiveFieldRef() = cellSize_;
+    h.ref().correctBoundaryConditions();
+    return h;
+}
+
+Foam::scalarField Foam::foamFluidField::cellSizes(const fvMesh& mesh)
+{
+    scalarField h(mesh.nCells(), GREAT);
+    forAll(h, c)
+    {
+        const boundBox bb(mesh.points(), mesh.cellPoints()[c], false);
+        for (direction d = 0; d < vector::nComponents; ++d)
+        {
+            if (mesh.solutionD()[d] == 1) h[c] = min(h[c], bb.span()[d]);
+        }
+    }
+    return h;
 }
 
 long Foam::foamFluidField::locate(const Filtration::Vec3& x, long hint) const
@@ -100,6 +188,11 @@ Filtration::Vec3 Foam::foamFluidField::velocity(long cell, const Filtration::Vec
     const point& C = mesh_.C()[cell];
     vector u = U_[cell] + ((pt - C) & gradU_()[cell]);
     const label f = wallFace_[cell];
+    if (f < 0 && hessU_.size())
+    {
+        const vector dx(pt - C);
+        for (direction j = 0; j < vector::nComponents; ++j) u[j] += 0.5*(dx & hessU_[j][cell] & dx);
+    }
     if (f >= 0)
     {
         // between a resting no-slip wall and the cell centre: no slip and continuity give
@@ -127,9 +220,30 @@ double Foam::foamFluidField::pressure(long cell, const Filtration::Vec3& x) cons
     return rho_*pk;                                                // kinematic -> Pa
 }
 
+Filtration::Vec3 Foam::foamFluidField::stressDivergence(long cell, const Filtration::Vec3&) const
+{
+    if (!stress_.valid())
+    {
+        FatalErrorInFunction << "stress divergence asked for but not computed (update(true))" << abort(FatalError);
+    }
+    const vector f(rho_*stress_()[label(cell)]);                 // kinematic -> Pa/m
+    return {f.x(), f.y(), f.z()};
+}
+
+Filtration::Vec3 Foam::foamFluidField::meanPressureGradient() const
+{
+    const vector G(-rho_*driver_.gradP()*driver_.direction());
+    return {G.x(), G.y(), G.z()};
+}
+
 void Foam::foamFluidField::localBounds(Filtration::Vec3& lo, Filtration::Vec3& hi) const
 {
-    const boundBox bb(mesh_.points(), false);      // this processor's part only
+    boundBox bb(mesh_.points(), false);            // this processor's part only
+    if (emptyDir_ >= 0)                             // 2D: every point is taken on the mid-plane
+    {
+        bb.min()[emptyDir_] = -GREAT;
+        bb.max()[emptyDir_] = GREAT;
+    }
     lo = {bb.min().x(), bb.min().y(), bb.min().z()};
     hi = {bb.max().x(), bb.max().y(), bb.max().z()};
 }
@@ -151,19 +265,27 @@ std::vector<long> Foam::foamFluidField::cellsInBox
 
 const std::vector<Foam::FixedList<float, 3>>& Foam::foamFluidField::overlapSamples(label cell) const
 {
+    // n^3 points of the cell's bounding box that lie in the cell; 2D: n^2 on the mid-plane (the
+    // depth is integrated exactly, sphereOverlapFraction)
     auto found = overlapSamples_.find(cell);
     if (found != overlapSamples_.end()) return found->second;
     const boundBox bb(mesh_.points(), mesh_.cellPoints()[cell], false);
-    const int n = 6;
+    const int n = emptyDir_ >= 0 ? 12 : 6;
     std::vector<FixedList<float, 3>> samples;
     for (int i = 0; i < n; ++i)
         for (int j = 0; j < n; ++j)
-            for (int k = 0; k < n; ++k)
+            for (int k = 0; k < (emptyDir_ >= 0 ? 1 : n); ++k)
             {
-                const point s
-                (
-                    bb.min() + cmptMultiply(bb.span(), vector((i + 0.5)/n, (j + 0.5)/n, (k + 0.5)/n))
-                );
+                vector w((i + 0.5)/n, (j + 0.5)/n, (k + 0.5)/n);
+                if (emptyDir_ >= 0)                 // (i, j) over the two solution directions
+                {
+                    const direction a = emptyDir_ == 0 ? 1 : 0, b = emptyDir_ == 2 ? 1 : 2;
+                    w = vector::zero;
+                    w[a] = (i + 0.5)/n;
+                    w[b] = (j + 0.5)/n;
+                    w[emptyDir_] = 0.5;
+                }
+                const point s(bb.min() + cmptMultiply(bb.span(), w));
                 if (mesh_.pointInCell(s, cell)) samples.push_back({float(s.x()), float(s.y()), float(s.z())});
             }
     return overlapSamples_.emplace(cell, std::move(samples)).first->second;
@@ -172,9 +294,10 @@ const std::vector<Foam::FixedList<float, 3>>& Foam::foamFluidField::overlapSampl
 double Foam::foamFluidField::sphereOverlapFraction(long cell, const Filtration::Vec3& c, double r) const
 {
     // the fraction of the cell's in-cell samples inside the sphere; a cell whose bounding box lies
-    // wholly inside (outside) the sphere is 1 (0) without sampling
+    // wholly inside (outside) the sphere is 1 (0) without sampling. The centre keeps its depth
+    // coordinate (not folded): a periodic image beyond the slab adds only its part inside.
     const boundBox bb(mesh_.points(), mesh_.cellPoints()[cell], false);
-    const point x = toPoint(c);
+    const point x(c[0], c[1], c[2]);
     scalar near = 0, far = 0;
     for (direction d = 0; d < 3; ++d)
     {
@@ -185,13 +308,25 @@ double Foam::foamFluidField::sphereOverlapFraction(long cell, const Filtration::
     if (near >= r*r) return 0.0;
     if (far <= r*r) return 1.0;
     const auto& samples = overlapSamples(cell);
-    label inside = 0;
+    if (samples.empty()) return 0.0;
+    scalar inside = 0;
     for (const auto& s : samples)
     {
-        const scalar dx = s[0] - x[0], dy = s[1] - x[1], dz = s[2] - x[2];
-        inside += dx*dx + dy*dy + dz*dz < r*r;
+        vector e(s[0] - x[0], s[1] - x[1], s[2] - x[2]);
+        if (emptyDir_ < 0)
+        {
+            inside += magSqr(e) < r*r;
+            continue;
+        }
+        // 2D: the sphere's chord through the sample's line across the depth, clipped to the slab
+        e[emptyDir_] = 0;
+        const scalar h2 = r*r - magSqr(e);
+        if (h2 <= 0) continue;
+        const scalar h = Foam::sqrt(h2), z = x[emptyDir_];
+        const scalar zlo = bb.min()[emptyDir_], zhi = bb.max()[emptyDir_];
+        inside += max(scalar(0), min(z + h, zhi) - max(z - h, zlo))/(zhi - zlo);
     }
-    return samples.empty() ? 0.0 : scalar(inside)/samples.size();
+    return inside/samples.size();
 }
 
 void Foam::foamFluidField::addMomentumSource(long cell, double Ksp, const Filtration::Vec3& F)
@@ -204,6 +339,13 @@ void Foam::foamFluidField::clearMomentumSource()
 {
     Ksp_ = dimensionedScalar(Ksp_.dimensions(), Zero);
     F_ = dimensionedVector(F_.dimensions(), Zero);
+}
+
+void Foam::foamFluidField::finishMomentumSource()
+{
+    // processor patches hold the neighbour cells' sources (collective)
+    Ksp_.correctBoundaryConditions();
+    F_.correctBoundaryConditions();
 }
 
 void Foam::foamFluidField::clearDeposit()

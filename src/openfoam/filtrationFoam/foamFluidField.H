@@ -12,11 +12,28 @@ Description
                      between a resting no-slip wall and the centre of a cell on it, the
                      wall-normal part scaled as d^2 and the tangential part as d (the leading
                      terms of no-slip flow; interception of small particles depends on them);
+      cellQuadratic: cellGradient plus the curvature term (x - C).H.(x - C)/2, H the
+                     least-squares gradient of the gradient (exact for quadratic fields on a
+                     uniform mesh away from walls; cells on a wall as cellGradient): the
+                     auxiliary-point average of a particle a few cells across then carries
+                     Faxen's d^2/24 lap u without the -h^2/24 lap u of a piecewise-linear field;
       streamFunction: 2D meshes only: the velocity of a stream function built from the face
                      fluxes (streamFunction2D.H): tracers stay on their streamlines; cells that
                      are not quadrilaterals fall back to cellGradient;
      momentum sources go to particleKsp / particleForce, deposits to the Darcy model's
     field. Particles are located by a face walk from their last cell, else by the mesh's cell octree.
+
+    The stress divergence -grad p + mu lap u - G of the pressure force model undisturbedStress
+    (coupling/core/pressure_force.h) is the solver's own discretisation: the viscous term of
+    divDevReff, the face-consistent pressure gradient of pEqn.H (seriesPressureGradient with
+    the Darcy and particle resistance the last solve used) and the flow driver's g_p, per cell.
+    G = -rho g_p e is the flowDriver's mean gradient.
+
+    2D meshes (one cell across an empty direction): a point's coordinate along it is taken at
+    the mid-plane (the flow does not depend on it), so auxiliary points and particles near the
+    slab faces are in the fluid; the cell size is the smallest bounding-box extent of the cell
+    over the solution directions (on any mesh: the depth of a 2D slab does not decide which
+    particles are larger than the cell).
 \*---------------------------------------------------------------------------*/
 
 #ifndef foamFluidField_H
@@ -25,6 +42,7 @@ Description
 #include "fvCFD.H"
 #include "interpolationCellPoint.H"
 #include "streamFunction2D.H"
+#include "flowDriver.H"
 #include "fluid_field.h"
 #include <unordered_map>
 #include <vector>
@@ -32,19 +50,24 @@ Description
 namespace Foam
 {
 
+class darcyResistance;
+
 class foamFluidField : public Filtration::FluidField
 {
     const fvMesh& mesh_;
     const volVectorField& U_;
     const volScalarField& p_;
     const scalar rho_;
+    const dimensionedScalar nu_;
+    const flowDriver& driver_;
+    const darcyResistance& darcy_;
     volScalarField& Ksp_;
     volVectorField& F_;
     volScalarField* deposit_;
     scalar depositSmoothing_;     // smoothing length of the deposit field [m], 0: none
     scalarField rawDeposit_;      // the deposit cells as set, before smoothing
 public:
-    enum class interpolationType { cellPoint, cellGradient, streamFunction };
+    enum class interpolationType { cellPoint, cellGradient, cellQuadratic, streamFunction };
     static const Enum<interpolationType> interpolationNames;
 
 private:
@@ -53,32 +76,53 @@ private:
     autoPtr<interpolationCellPoint<scalar>> pint_;
     autoPtr<volTensorField> gradU_;
     autoPtr<volVectorField> gradp_;
+    PtrList<volTensorField> hessU_;   // cellQuadratic: per velocity component j, grad grad u_j
+    autoPtr<volVectorField> stress_;  // -grad p + nu lap U + g_p e, kinematic [m/s2]
+    label emptyDir_;                  // 2D: the empty direction, -1: 3D
+    scalar midPlane_;                 // 2D: the mesh's mid-plane along emptyDir_
     scalarField cellSize_;
     labelList wallFace_;          // per cell: its nearest resting no-slip wall face, -1: none
     autoPtr<streamFunction2D> psi_;
     // per deposit cell, once: the stratified samples of its bounding box that lie in the cell
-    // (single precision: 6^3 samples are 2.6 kB a cell), for sphereOverlapFraction
+    // (single precision: 6^3 samples are 2.6 kB a cell; 2D: 12^2), for sphereOverlapFraction
     mutable std::unordered_map<label, std::vector<FixedList<float, 3>>> overlapSamples_;
     const std::vector<FixedList<float, 3>>& overlapSamples(label cell) const;
 
     static constexpr int maxWalk_ = 64;     // cells walked from the hint before searching
 
-    static point toPoint(const Filtration::Vec3& x) { return point(x[0], x[1], x[2]); }
+    //- x as a point, on the mid-plane of a 2D mesh
+    point toPoint(const Filtration::Vec3& x) const
+    {
+        point pt(x[0], x[1], x[2]);
+        if (emptyDir_ >= 0) pt[emptyDir_] = midPlane_;
+        return pt;
+    }
 
 public:
     foamFluidField
     (
-        const volVectorField& U, const volScalarField& p, scalar rho,
-        volScalarField& Ksp, volVectorField& F, volScalarField* deposit,
+        const volVectorField& U, const volScalarField& p, scalar rho, const dimensionedScalar& nu,
+        const flowDriver& driver, darcyResistance& darcy, volScalarField& Ksp, volVectorField& F,
         interpolationType interpolation, scalar depositSmoothing = 0
     );
 
-    //- Interpolate from the current fields (call once per coupling interval)
-    void update();
+    //- -grad p + nu lap U + g_p e from the solver's discretisation [m/s2]
+    tmp<volVectorField> undisturbedStress() const;
+    tmp<volScalarField> nuField() const;
+    tmp<volScalarField> cellSizeField() const;
+
+    //- The smallest bounding-box extent of each cell over the mesh's solution directions
+    static scalarField cellSizes(const fvMesh& mesh);
+
+    //- Interpolate from the current fields (call once per coupling interval, on every rank),
+    //  with the stress divergence when the pressure force model needs it
+    void update(bool stressDivergence);
 
     long locate(const Filtration::Vec3& x, long hint) const override;
     Filtration::Vec3 velocity(long cell, const Filtration::Vec3& x) const override;
     double pressure(long cell, const Filtration::Vec3& x) const override;
+    Filtration::Vec3 stressDivergence(long cell, const Filtration::Vec3& x) const override;
+    Filtration::Vec3 meanPressureGradient() const override;
     double cellVolume(long cell) const override { return mesh_.V()[cell]; }
     double cellSize(long cell) const override { return cellSize_[cell]; }
     Filtration::Vec3 cellCentre(long cell) const override;
@@ -95,6 +139,7 @@ public:
     //  conserving; a deposit resolved at the particle scale is spread over the cells around it,
     //  as cell-sized particles otherwise leave flow paths of empty cells through a dense layer)
     void finishDeposit() override;
+    void finishMomentumSource() override;
 };
 
 }
