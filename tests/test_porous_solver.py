@@ -36,6 +36,33 @@ def test_darcy_block(tmp_path, check, mode):
 
 @pytest.mark.e2e
 @pytest.mark.validate
+def test_auto_depot_coefficient_follows_darcy(tmp_path, check):
+    """depot, C auto, a block across the whole one-cell channel: Darcy's law with the cell's own
+    coefficient, mu/k = mu (3/f - 1)(2/h^2 + 4/H^2) (darcy_block.permeability)."""
+    res = run_case("darcyBlock", tmp_path / "run", "C=0")
+    p = res["parameters"]
+    ref = references.darcy_pressure_drop(p["mu"], p["U"], p["block_length"], res["permeability"])
+    # plug flow is exact in the discretisation; the steady stop (dp change < 1e-10 a step) bounds the rest
+    check("C auto: Darcy pressure drop [Pa]", ref, res["pressure_drop_pa"], 1e-8, rel=True)
+    check("C auto: flux through the block (all of it)", 1.0, res["block_flux_fraction"], 1e-6)
+
+
+@pytest.mark.e2e
+@pytest.mark.validate
+@pytest.mark.parametrize("cells, across, block", [(3, 20, 1), (30, 30, 10)], ids=["one cell", "10x10 cells"])
+def test_plugged_cells_carry_under_one_percent(tmp_path, check, cells, across, block):
+    """depot, C auto (pluggedFlux 0.01): a plugged cell takes R = 299 A_v (A_v its own viscous
+    coefficient), so it carries 1 % of its clear flux when driven 3x harder than clear. Bound:
+    under 1 % (issue 13). One cell one cell behind the inlet, where the stream piles up most
+    (with R = 99 A_v it carried 2.04 %: driven 2.04x harder), and a square of 10 x 10 cells."""
+    res = run_case("darcyBlock", tmp_path / "run", "C=0", f"cells={cells}", f"cells_across={across}",
+                   f"block_cells_across={block}")
+    fraction = res["block_flux_fraction"]
+    check(f"plugged {block}x{block}: flux over the clear flux (< 0.01)", 0.005, fraction, 0.005)
+
+
+@pytest.mark.e2e
+@pytest.mark.validate
 @pytest.mark.parametrize("alpha", [0.01, 0.03, 0.1])
 def test_fibre_cell_kuwabara(tmp_path, check, alpha):
     """Clean square-array cell vs the Kuwabara pressure drop 16 alpha mu U L/(Ku d_f^2), within 5 %

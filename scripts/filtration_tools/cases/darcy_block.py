@@ -1,23 +1,34 @@
 """darcyBlock: plug flow through a porous block of known permeability: dp = mu U L / k exactly.
 
 Modes: `depot` (paper: mu/k = C depot, depot = 1 in the block) and `kozenyCarman` (k from the
-block's solid fraction and a particle diameter).
+block's solid fraction and a particle diameter). `C=0` takes the depot coefficient from each
+cell's size (`C auto`: a plugged cell carries `plugged_flux` of its clear flux).
+
+With `cells_across` > 1 the cells are square and the block may cover only the first
+`block_cells_across` cells from the y = 0 slip wall: the flow then passes it by, and
+`block_flux_fraction` is the mean u_x in the block over U (the flux through the block's
+cross-section over the flux it carries clear).
 """
 from .. import references
 from ..params import Param, UsageError, fraction, positive
 from .base import Case
 from .flow_common import FLUID, SOLVER, flow_outputs, solver_parameters
-from .foam import prepare_case, read_pressure_drop, run_app, run_solver
+from .foam import prepare_case, read_internal_field, read_pressure_drop, run_app, run_solver
 
 PARAMETERS = [
     Param("mode", "depot", "-", "Darcy model: depot (paper) or kozenyCarman", choices=("depot", "kozenyCarman")),
     positive("block_length", 1.0e-3, "m", "porous block length L (between two clear blocks as long)"),
     positive("U", 1.0e-3, "m/s", "inlet velocity"),
-    positive("C", 1.0e6, "kg/(m^3 s)", "depot mode: grad(p) = C depot u"),
+    Param("C", 1.0e6, "kg/(m^3 s)", "depot mode: grad(p) = C depot u; 0: auto, from each cell's size", lo=0.0),
+    Param("plugged_flux", 0.01, "1", "depot mode, C 0 (auto): a plugged cell's flux over its clear flux",
+          lo=0.0, hi=1.0, lo_open=True, hi_open=True),
     fraction("solid_fraction", 0.3, "kozenyCarman mode: solid fraction phi of the block"),
     positive("particle_diameter", 5.0e-6, "m", "kozenyCarman mode: particle diameter"),
     *FLUID,
     Param("cells", 1200, "1", "cells along the domain (multiple of 3)", lo=3),
+    Param("cells_across", 1, "1", "cells across the channel (> 1: square cells, height cells_across x the cell)",
+          lo=1),
+    Param("block_cells_across", 0, "1", "cells across covered by the block from the y = 0 wall (0: all)", lo=0),
     *SOLVER,
 ]
 
@@ -28,32 +39,49 @@ def derive(v):
         raise UsageError("cells must be a multiple of 3 (block faces on cell faces)")
     if v["mode"] == "kozenyCarman" and not 0.0 < v["solid_fraction"] < 0.95:
         raise UsageError("solid_fraction must lie in (0, 0.95) for kozenyCarman")
+    if v["block_cells_across"] > v["cells_across"]:
+        raise UsageError(f"block_cells_across {v['block_cells_across']} > cells_across {v['cells_across']}")
     e = dict(v, darcy_model=v["mode"])
     e.update(solver_parameters(v, 3 * v["block_length"]))
     return e
 
 
-def permeability(e):
+def permeability(e, h, H):
+    """k of the block (the pressure drop's reference holds for a block across the whole channel).
+    C auto: mu / k = mu (3/f - 1) A_v, A_v = sum_f |S_f| / (|d_f| V) of the cell: 2/h^2 from its
+    x faces, 4/H^2 from the slip walls of a one-cell channel."""
     if e["darcy_model"] == "depot":
-        return e["mu"] / e["C"]
+        if e["C"]:
+            return e["mu"] / e["C"]
+        if e["cells_across"] > 1:
+            return float("nan")        # per cell: the walls' cells differ from the inner ones
+        return 1 / ((3 / e["plugged_flux"] - 1) * (2 / h**2 + 4 / H**2))
     return references.kozeny_carman_permeability(e["particle_diameter"], e["solid_fraction"])
 
 
 def execute(e, out_dir, launch):
     L = e["block_length"]
     depot = e["darcy_model"] == "depot"
+    h = 3 * L / e["cells"]
+    H = L / 10 if e["cells_across"] == 1 else e["cells_across"] * h
+    y2 = e["block_cells_across"] * h if e["block_cells_across"] else 2 * H
     case = prepare_case("darcyBlock", out_dir, {
-        **solver_parameters(e, 3 * L), "L": 3 * L, "H": L / 10, "nx": e["cells"], "x1": L, "x2": 2 * L,
-        "U": e["U"], "darcyModel": e["darcy_model"], "C": e["C"], "particleDiameter": e["particle_diameter"],
+        **solver_parameters(e, 3 * L), "L": 3 * L, "H": H, "nx": e["cells"], "ny": e["cells_across"],
+        "x1": L, "x2": 2 * L, "y2": y2, "U": e["U"], "darcyModel": e["darcy_model"],
+        "C": e["C"] or "auto", "pluggedFlux": e["plugged_flux"], "particleDiameter": e["particle_diameter"],
         "darcyField": "depot" if depot else "solidFraction",
         "blockValue": 1.0 if depot else e["solid_fraction"], "np": launch.np,
         "decomposition": (launch.np, 1, 1)})
     run_app(case, "blockMesh")
     run_app(case, "setFields")
     run_solver(case, launch)
-    k = permeability(e)
+    k = permeability(e, h, H)
     out = flow_outputs(read_pressure_drop(case), references.darcy_pressure_drop(e["mu"], e["U"], L, k))
     out["permeability"] = k
+    run_app(case, "postProcess", args=["-func", "writeCellCentres", "-latestTime"])
+    centres, u = read_internal_field(case, "C"), read_internal_field(case, "U")
+    inside = [v[0] for c, v in zip(centres, u) if L < c[0] < 2 * L and c[1] < y2]
+    out["block_flux_fraction"] = sum(inside) / len(inside) / e["U"]
     return out
 
 

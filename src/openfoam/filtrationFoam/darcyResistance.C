@@ -1,4 +1,7 @@
 #include "darcyResistance.H"
+#include "fvcSurfaceIntegrate.H"
+#include "surfaceFields.H"
+#include "extrapolatedCalculatedFvPatchFields.H"
 
 const Foam::Enum<Foam::darcyResistance::modelType> Foam::darcyResistance::modelNames
 ({
@@ -12,6 +15,7 @@ Foam::darcyResistance::darcyResistance(const fvMesh& mesh, const dictionary& dic
     mesh_(mesh),
     model_(modelNames.get("model", dict)),
     C_(0),
+    pluggedFlux_(0.01),
     d_(0),
     phiMax_(0)
 {
@@ -20,10 +24,39 @@ Foam::darcyResistance::darcyResistance(const fvMesh& mesh, const dictionary& dic
     word fieldName("depot");
     if (model_ == modelType::depot)
     {
-        C_ = dict.getOrDefault<scalar>("C", 1e6);
-        if (C_ < 0)
+        // C auto (default): from each cell's size, C = rho (1/f - 1) A_v (see R)
+        const entry* C = dict.findEntry("C", keyType::LITERAL);
+        autoC_ = !C || (C->stream().size() == 1 && C->stream()[0].isWord() && C->stream()[0].wordToken() == "auto");
+        if (!autoC_)
         {
-            FatalIOErrorInFunction(dict) << "darcy: C = " << C_ << " must not be negative" << exit(FatalIOError);
+            C_ = dict.get<scalar>("C");
+            if (C_ < 0)
+            {
+                FatalIOErrorInFunction(dict) << "darcy: C = " << C_ << " must not be negative (or auto)"
+                    << exit(FatalIOError);
+            }
+        }
+        pluggedFlux_ = dict.getOrDefault<scalar>("pluggedFlux", 0.01);
+        if (pluggedFlux_ <= 0 || pluggedFlux_ >= 1)
+        {
+            FatalIOErrorInFunction(dict) << "darcy: pluggedFlux = " << pluggedFlux_ << " must lie in (0, 1)"
+                << exit(FatalIOError);
+        }
+        if (autoC_)
+        {
+            // the cell's viscous coefficient over nu: sum_f |S_f| / (|d_f| V), the diagonal of
+            // laplacian(1, U) (empty faces of a 2D mesh do not count)
+            Av_.reset
+            (
+                new volScalarField
+                (
+                    IOobject("darcyAv", mesh.time().timeName(), mesh), mesh,
+                    dimensionedScalar(dimless/dimArea, Zero), extrapolatedCalculatedFvPatchScalarField::typeName
+                )
+            );
+            Av_.ref().primitiveFieldRef() =
+                fvc::surfaceSum(mesh.magSf()*mesh.deltaCoeffs())().primitiveField()/mesh.V().field();
+            Av_.ref().correctBoundaryConditions();
         }
     }
     else
@@ -66,7 +99,18 @@ Foam::tmp<Foam::volScalarField> Foam::darcyResistance::R
     if (model_ == modelType::depot)
     {
         // grad(p)_Darcy = C depot u (paper), divided by rho for the kinematic equation
-        tR.ref() = dimensionedScalar("C", dimDensity/dimTime, C_)*(*field_)/rho;
+        if (!autoC_)
+        {
+            tR.ref() = dimensionedScalar("C", dimDensity/dimTime, C_)*(*field_)/rho;
+        }
+        else
+        {
+            // a plugged cell (depot 1) takes R = (b/f - 1) A_v: driven b times harder than when
+            // clear (the stream piles up in front of a cell it must pass: b 2.04 measured for one
+            // cell behind an inlet, docs/coupling.md), it carries b A_v / (A_v + R) = f of its
+            // clear flux (pluggedFlux, 0.01)
+            tR.ref() = (pressureBuildUp/pluggedFlux_ - 1)*(*field_)*nu*Av_();
+        }
     }
     else if (model_ == modelType::kozenyCarman)
     {

@@ -7,7 +7,11 @@ Description
     R = mu/(k rho) [1/s] of the implicit momentum sink -R U:
 
         none          R = 0
-        depot         R = C depot / rho,  grad(p)_Darcy = C depot u  (paper; C default 1e6 kg/(m3 s))
+        depot         R = C depot / rho,  grad(p)_Darcy = C depot u  (paper)
+                      C auto (default): R = (3/f - 1) A_v depot per cell, A_v = nu sum_f |S_f|/(|d_f| V)
+                      the cell's viscous coefficient, so a plugged cell (depot 1) carries under the
+                      fraction f = pluggedFlux (0.01) of the flux it carries clear, driven up to 3x
+                      harder than clear (docs/coupling.md)
         kozenyCarman  R = nu / k,  k = d^2 (1 - phi)^3 / (180 phi^2),  phi = solidFraction,
                       capped at maxSolidFraction so a plugged cell stays finite
 
@@ -16,7 +20,8 @@ Description
     darcy
     {
         model            depot;      // none | depot | kozenyCarman
-        C                1e6;        // depot: [kg/(m3 s)]
+        C                auto;       // depot: [kg/(m3 s)] or auto (default)
+        // pluggedFlux   0.01;       // depot, C auto: flux of a plugged cell over its clear flux
         // particleDiameter 5e-6;    // kozenyCarman: [m]
         // maxSolidFraction 0.95;    // kozenyCarman (default 0.95)
     }
@@ -45,9 +50,13 @@ private:
     const fvMesh& mesh_;
     modelType model_;
     scalar C_;                    // depot coefficient [kg/(m3 s)]
+    bool autoC_ = false;          // depot: C from each cell's size
+    static constexpr scalar pressureBuildUp = 3;  // C auto: bound on drive(plugged)/drive(clear)
+    scalar pluggedFlux_;          // depot, C auto: a plugged cell's flux over its clear flux
     scalar d_;                    // Kozeny-Carman particle diameter [m]
     scalar phiMax_;               // Kozeny-Carman cap on the solid fraction
     autoPtr<volScalarField> field_;   // depot or solidFraction
+    autoPtr<volScalarField> Av_;      // depot, C auto: sum_f |S_f| / (|d_f| V) per cell [1/m2]
 
 public:
     darcyResistance(const fvMesh& mesh, const dictionary& dict);
