@@ -6,7 +6,7 @@ limit, final residuals small), and particle conservation:
 
 - d_p/d_c = 4 (particles 4 cells at the fibre across, auxiliary points on) and a fully plugged
   cross-section: 300 particles in a 3-fibre row with gaps of 2.5 d_p. Most of what reaches the
-  array is caught (0.87 measured; asserted >= 0.75), and once the gap is closed the pressure drop grows
+  array is caught (0.95 measured; asserted >= 0.75), and once the gap is closed the pressure drop grows
   linearly with the captured particles (cake): the last half of the rise is within 15 % of a
   straight line through the captured count. Two extra particles placed inside the fibres
   (outside the fluid mesh) must be counted as removed_outside.
@@ -119,8 +119,8 @@ def test_restart_continues_the_run_exactly(tmp_path, check):
 def test_fibre_model_in_oil_same_on_two_ranks(tmp_path, check):
     """The default scene (the paper's fibre model in oil, README): the same captured and escaped
     counts on 2 ranks as on 1 (the contact sets across the ranks' boundary are gathered and
-    solved identically), particles conserved. Measured: 5 captured (3 on the fibres, 2 on
-    deposits) of 200, efficiency 0.025, pressure drop +1.2 %."""
+    solved identically), particles conserved. Measured: 6 captured (4 on the fibres, 2 on
+    deposits) of 200, efficiency 0.03, pressure drop +0.96 %."""
     one = run_case("fibreArray", tmp_path / "np1")
     two = run_case("fibreArray", tmp_path / "np2", np=2)
     for key in ("captured", "on_fibre", "agglomerated", "escaped_outlet"):

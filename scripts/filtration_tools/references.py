@@ -43,6 +43,29 @@ def drag_correction(law, Re):
     raise ValueError(f"unknown drag law '{law}'; valid laws: {', '.join(DRAG_LAWS)}")
 
 
+# --- fluid forces on a sphere ------------------------------------------------------------------
+
+def faxen_velocity(u_centre, laplacian_u, diameter):
+    """Velocity of a free, force-free sphere in a creeping flow (Faxen's first law with F = 0):
+    v = u(x_c) + (d^2/24) lap u (Happel & Brenner, Low Reynolds Number Hydrodynamics, 1965, 3-2)."""
+    return u_centre + diameter**2 / 24.0 * laplacian_u
+
+
+def pressure_gradient_slip(diameter, mu, pressure_gradient):
+    """Extra velocity of a sphere pushed by -V grad p alone against its Stokes drag:
+    -V grad p / (3 pi mu d) = -d^2 grad p / (18 mu)."""
+    return -diameter**2 * pressure_gradient / (18.0 * mu)
+
+
+def quadratic_through(points, x):
+    """Value and second derivative at x of the parabola through three (x_i, f_i)."""
+    (x0, f0), (x1, f1), (x2, f2) = points
+    value = sum(fi * ((x - xa) * (x - xb)) / ((xi - xa) * (xi - xb))
+                for xi, fi, xa, xb in ((x0, f0, x1, x2), (x1, f1, x0, x2), (x2, f2, x0, x1)))
+    second = 2.0 * (f0 / ((x0 - x1) * (x0 - x2)) + f1 / ((x1 - x0) * (x1 - x2)) + f2 / ((x2 - x0) * (x2 - x1)))
+    return value, second
+
+
 # --- clean flows (DESIGN 5) -------------------------------------------------------------------
 
 def poiseuille_slot(mu, mean_velocity, length, gap):

@@ -134,7 +134,7 @@ def run_solved(e, out, launch, variables, sample):
     interval = e["dt"]                      # one DEM step per fluid step: the coupling's particle CFL
     parameters = {**fibre_cell.solver_parameters(e, cell.side, fibre_cell.NON_ORTHOGONAL), "U": e["U0"],
                   "np": launch.np, "decomposition": (launch.np, 1, 1), "coupling": "none", "deck": '"none"',
-                  "demStepsPerFluidStep": 1, "dragLaw": e["drag_law"], "rampGrowth": e["growth"],
+                  "demStepsPerFluidStep": 1, **particle_physics.coupling_parameters(e), "rampGrowth": e["growth"],
                   "rampEvery": e["stage_steps"]}
     case = prepare_case(["fibreCell", "blowOff"], out, parameters)
     (case / "system" / "blockMeshDict").write_text(block_mesh_dict(cell))

@@ -27,23 +27,18 @@ def derive(v):
     return e
 
 
-def centreline_velocity(case, height):
-    """u at y = H/2 by quadratic interpolation through the three cell centres nearest to it
-    (exact for the parabolic profile), in the first column of cells."""
-    centres = read_internal_field(case, "C")
-    u = read_internal_field(case, "U")
+def solved_profile(case, height, y, time=None):
+    """u_x and d2u_x/dy2 of the solved flow at height y: the parabola through the three cell
+    centres nearest to y in the first column of cells (exact for the parabolic profile)."""
+    centres = read_internal_field(case, "C", time)
+    u = read_internal_field(case, "U", time)
     x0 = min(c[0] for c in centres)
     column = sorted((c[1], v[0]) for c, v in zip(centres, u) if abs(c[0] - x0) < 1e-12 * max(height, 1))
-    nearest = sorted(column, key=lambda p: abs(p[0] - 0.5 * height))[:3]
-    y_c = 0.5 * height
-    total = 0.0
-    for i, (yi, ui) in enumerate(nearest):
-        w = 1.0
-        for j, (yj, _) in enumerate(nearest):
-            if j != i:
-                w *= (y_c - yj) / (yi - yj)
-        total += w * ui
-    return total
+    return references.quadratic_through(sorted(column, key=lambda p: abs(p[0] - y))[:3], y)
+
+
+def centreline_velocity(case, height):
+    return solved_profile(case, height, 0.5 * height)[0]
 
 
 def execute(e, out_dir, launch):

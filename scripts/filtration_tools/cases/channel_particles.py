@@ -10,10 +10,11 @@ import math
 import re
 from pathlib import Path
 
+from .. import references
 from ..params import Param, UsageError, positive
 from . import channel, particle_physics
 from .base import Case, RunFailed
-from .foam import read_pressure_drop, run_solver, set_parameters
+from .foam import latest_time, read_pressure_drop, run_solver, set_parameters
 
 PARAMETERS = channel.PARAMETERS + [
     positive("particle_diameter", 1.0e-5, "m", "particle diameter"),
@@ -26,13 +27,20 @@ PARAMETERS = channel.PARAMETERS + [
     Param("release_band", 0.8, "1", "fraction of the height, centred, the particles are released in",
           lo=0.0, hi=1.0, lo_open=True),
     Param("momentum_feedback", "auto", "", "particle drag back to the fluid", choices=("auto", "on", "off")),
-    Param("interpolation", "cellGradient", "", "fluid velocity at the particles", choices=("cellPoint", "cellGradient")),
+    Param("interpolation", "cellGradient", "", "fluid velocity at the particles",
+          choices=("cellPoint", "cellGradient", "cellQuadratic")),
+    Param("release_y", -1.0, "1", "release every particle at this height (fraction of H) on the "
+          "mid-line x = L/2, z = depth/2 instead of at random in the band; -1: random", lo=-1.0, hi=1.0),
     # the channel walls: reflection by default (the profile check), the fibre model or capture on request
     *particle_physics.parameters(fibre_model="none", particle_diameter=1.0e-5),
 ]
 
 
 def derive(v):
+    if v["release_y"] != -1.0 and not 0.0 < v["release_y"] < 1.0:
+        raise UsageError(f"release_y {v['release_y']:g} must be -1 (random) or between 0 and 1")
+    if v["release_y"] != -1.0 and v["n_particles"] != 1:
+        raise UsageError("release_y places one particle: set n_particles=1")
     depth = v["length"] / 4                                       # the channel mesh's periodic depth
     if v["particle_diameter"] >= min(depth, v["release_band"] * v["height"]):
         raise UsageError(f"particle_diameter {v['particle_diameter']:g} m must be below the channel depth "
@@ -50,7 +58,9 @@ liggghts
 {{
     deck                 "{deck}";
     demStepsPerFluidStep {steps};
-    dragLaw              {drag_law};
+    dragLaw              {dragLaw};
+    pressureForce        {pressureForce};
+    auxiliaryPointCount  {auxiliaryPointCount};
     interpolation        {interpolation};
     momentumFeedback     {feedback};
     deposit              none;
@@ -63,6 +73,7 @@ def execute(e, out_dir, launch):
     from ..paths import DECKS
     channel_out = channel.execute(e, out_dir, launch)              # phase 1: steady clean flow
     case = Path(out_dir) / "case"
+    clean_time = latest_time(case)
     r_p = 0.5 * e["particle_diameter"]
     deck = case / "in.channelParticles"
     total_steps = e["dem_steps"] * e["intervals"]
@@ -72,12 +83,13 @@ def execute(e, out_dir, launch):
                     "".join(f"variable {k} equal {v!r}\n" for k, v in {
         "L": e["length"], "H": e["height"], "depth": e["length"] / 4, "r_p": r_p, "rho_p": e["rho_p"],
         "n": e["n_particles"], "dt": e["dem_dt"],
-        "band": e["release_band"], "skin": max(2 * r_p, 0.01 * e["height"]),
+        "band": e["release_band"], "skin": max(2 * r_p, 0.01 * e["height"]), "release_y": e["release_y"],
         "seed": next_prime(10007 + 2 * e["seed"])}.items())
         + (DECKS / "in.channelParticles").read_text()
         + f"dump parts all custom {total_steps} {case / 'particles.dump'} id y vx vy vz\n")
-    (case / "constant" / "couplingProperties").write_text(COUPLING.format(deck=deck, steps=e["dem_steps"], interpolation=e["interpolation"],
-                                                                        feedback=e["momentum_feedback"], drag_law=e["drag_law"]))
+    (case / "constant" / "couplingProperties").write_text(COUPLING.format(
+        deck=deck, steps=e["dem_steps"], interpolation=e["interpolation"], feedback=e["momentum_feedback"],
+        **particle_physics.coupling_parameters(e)))
     t0 = read_pressure_drop(case)[-1][0]
     dt = e["coupling_interval"]
     set_parameters(case, {"startFrom": "latestTime", "deltaT": dt, "endTime": t0 + dt * e["intervals"],
@@ -91,15 +103,35 @@ def execute(e, out_dir, launch):
              "coupling_ns_per_particle": float(timing.group(3)),
              "coupled_run_time_s": float(elapsed[-1]) if elapsed else float("nan")} if timing else {}
     coupled_dp = read_pressure_drop(case)
-    return {**channel_out, **particle_outputs(case / "particles.dump", e), "coupling_plan": plan, **times,
+    single = faxen_outputs(case, clean_time, e, channel_out["pressure_drop_pa"]) if e["release_y"] >= 0 else {}
+    return {**channel_out, **particle_outputs(case / "particles.dump", e), **single, "coupling_plan": plan, **times,
             "coupled_pressure_drop_pa": coupled_dp[-1][1],
             "coupled_pressure_drop_series": [[row[0], row[1]] for row in coupled_dp if row[0] > t0]}
 
 
+def last_snapshot(dump):
+    """Rows (id, y, vx, vy, vz) of the dump's last snapshot."""
+    text = dump.read_text().split("ITEM: TIMESTEP")[-1]
+    return [[float(x) for x in l.split()] for l in text.split("ITEM: ATOMS id y vx vy vz")[-1].strip().splitlines()]
+
+
+def faxen_outputs(case, clean_time, e, pressure_drop):
+    """One free sphere (release_y): its velocity against Faxen's law on the solved profile,
+    u(y) + d^2/24 u'' (references.faxen_velocity), and against what the paper's pressure force
+    alone adds to it, -V G/beta with the mean gradient G = -dp/L (references.pressure_gradient_slip)."""
+    _, y, vx, vy, vz = last_snapshot(case / "particles.dump")[0]
+    d = e["particle_diameter"]
+    u_y, lap = channel.solved_profile(case, e["height"], y, clean_time)
+    faxen = references.faxen_velocity(u_y, lap, d)
+    paper = faxen + references.pressure_gradient_slip(d, e["mu"], -pressure_drop / e["length"])
+    return {"particle_y": y, "particle_velocity": [vx, vy, vz], "fluid_velocity_at_centre": u_y,
+            "faxen_velocity": faxen, "faxen_slip": faxen - u_y, "paper_reference_velocity": paper,
+            "slip_error": (vx - faxen) / (faxen - u_y), "cells_across_particle": d * e["cells"] / e["height"]}
+
+
 def particle_outputs(dump, e):
     """Compare the last snapshot's particle velocities with the analytic profile."""
-    text = dump.read_text().split("ITEM: TIMESTEP")[-1]
-    rows = [l.split() for l in text.split("ITEM: ATOMS id y vx vy vz")[-1].strip().splitlines()]
+    rows = last_snapshot(dump)
     if not rows:
         raise RunFailed(f"no particles in {dump}")
     H, U = e["height"], e["U"]

@@ -26,6 +26,7 @@ from ..meshing.fibre_cell import FibreCell, array_block_mesh_dict
 from ..params import Param, UsageError, positive
 from .base import Case, RunFailed
 from . import particle_physics
+from .coupled_timing import PARTICLE_CFL, clean_flow_rates, coupling_timing
 from .flow_common import FLUID, solver_parameters
 from .foam import (latest_time, prepare_case, read_parameters, read_pressure_drop, run_app, run_solver,
                    set_parameters)
@@ -34,7 +35,10 @@ from .foam import (latest_time, prepare_case, read_parameters, read_pressure_dro
 DEPOSIT = [
     Param("collisions", True, "", "particle-particle contacts (deposits grow as agglomerates only with them)"),
     Param("darcy", "kozenyCarman", "", "deposit resistance", choices=("kozenyCarman", "depot")),
-    positive("depot_C", 1.0e6, "kg/(m^3 s)", "darcy=depot: grad p = C depot u"),
+    Param("depot_C", 0.0, "kg/(m^3 s)", "darcy=depot: grad p = C depot u; 0: from each cell's size, so a "
+          "plugged cell carries plugged_flux of its clear flux", lo=0.0),
+    Param("plugged_flux", 0.01, "1", "darcy=depot, depot_C 0: a plugged cell's flux over its clear flux",
+          lo=0.0, hi=1.0, lo_open=True, hi_open=True),
     Param("max_solid_fraction", 0.95, "1", "kozenyCarman cap: a plugged cell stays finite", lo=0.0, hi=1.0,
           lo_open=True, hi_open=True),
 ]
@@ -54,7 +58,9 @@ PARAMETERS = [
     positive("cloud_length", 6.0, "1", "length of the upstream cloud in fibre spacings s"),
     *DEPOSIT,
     Param("resolution", 8, "1", "cells along each quarter of a fibre and radially", lo=4),
-    positive("steps_per_radius", 10.0, "1", "fluid samples (coupling intervals) per fibre-radius transit a/U"),
+    positive("steps_per_radius", 10.0, "1", "fluid samples (coupling intervals) per fibre-radius transit a/U, "
+             "at least (particle_cfl may ask for more)"),
+    PARTICLE_CFL,
     Param("flow_iterations", 10, "1", "PIMPLE iterations of the flow per coupling interval (the series' lag "
           "behind the deposits at the end, pressure_drop_lag: 1: -14 %, 3: -0.5 %, 10: -7e-6)", lo=1),
     positive("max_transits", 4.0, "1", "longest run, in domain transit times at U"),
@@ -70,7 +76,6 @@ PARAMETERS = [
     positive("dt_viscous", 10.0, "1", "clean-flow solve: time step in viscous times s^2/nu"),
 ]
 
-STEP_IN_RADII = 0.5       # DEM step: at most this many particle radii at twice U
 DEPTH_IN_DIAMETERS = 6.0  # the 2D mesh's depth (periodic z in the DEM)
 CLEAR_LENGTH = 1.0        # downstream block and the gap before the cloud, in spacings
 
@@ -99,16 +104,9 @@ def derive(v):
                          "(the Stokes drag of the scene is for creeping flow)")
     particle_physics.check(e, collisions=v["collisions"])
     e["relaxation_time"] = v["rho_p"] * d_p**2 / (18 * v["mu"])
-    sample_dt = a / v["U"] / v["steps_per_radius"]
-    e["dem_dt"] = min(sample_dt, STEP_IN_RADII * 0.5 * d_p / (2 * v["U"]))
-    e["coupling_steps"] = max(1, math.floor(sample_dt / e["dem_dt"] * (1 + 1e-9)))
-    e["coupling_interval"] = e["coupling_steps"] * e["dem_dt"]
-    e["end_time"] = v["max_transits"] * e["domain_length"] / v["U"]
-    e["intervals"] = math.ceil(e["end_time"] / e["coupling_interval"])
-    # VTK frames and series rows spread over one domain transit (the run ends once all settled)
-    transit = e["domain_length"] / v["U"] / e["coupling_interval"]
-    e["frame_intervals"] = max(1, round(transit / v["frames"]))
-    e["series_intervals"] = max(1, round(transit / 200))
+    e["sample_interval"] = a / v["U"] / v["steps_per_radius"]     # the coupling interval at most
+    e["transit_time"] = e["domain_length"] / v["U"]
+    e["end_time"] = v["max_transits"] * e["transit_time"]
     return e
 
 
@@ -204,24 +202,26 @@ def execute(e, out_dir, launch):
         return resume(e, out_dir, launch)
     cell = mesh(e)
     s = e["spacing"]
-    darcy = {"darcyModel": e["darcy"], "depotC": e["depot_C"], "particleDiameter": e["particle_diameter"],
+    darcy = {"darcyModel": e["darcy"], "depotC": e["depot_C"] or "auto", "pluggedFlux": e["plugged_flux"], "particleDiameter": e["particle_diameter"],
              "maxSolidFraction": e["max_solid_fraction"],
              "depositMode": "continuous" if e["darcy"] == "kozenyCarman" else "paper"}
     parameters = {**solver_parameters(e, s), **darcy, "U": e["U"], "np": launch.np,
                   "decomposition": (launch.np, 1, 1), "coupling": "none", "deck": '"none"',
-                  "demStepsPerFluidStep": e["coupling_steps"], "dragLaw": e["drag_law"]}
+                  "demStepsPerFluidStep": 1, **particle_physics.coupling_parameters(e)}
     case = prepare_case("fibreArray", out_dir, parameters)
     (case / "system" / "blockMeshDict").write_text(
         array_block_mesh_dict(cell, e["n_fibres"], e["upstream_length"], CLEAR_LENGTH * s))
     run_app(case, "blockMesh")
     run_solver(case, launch)                                               # phase 1: the clean array
     t0 = float(latest_time(case))
+    e.update(coupling_timing(e, *clean_flow_rates(case, latest_time(case))))
     deck = write_deck(case, e)
     coupled_solution(case, e["flow_iterations"])
     full = t0 + e["intervals"] * e["coupling_interval"]
     end = min(full, t0 + e["stop_time"]) if e["stop_time"] else full
     set_parameters(case, {"coupling": "liggghts", "deck": f'"{deck}"', "startFrom": "latestTime",
-                          "deltaT": e["coupling_interval"], "endTime": end, "coupledStart": t0,
+                          "deltaT": e["coupling_interval"], "demStepsPerFluidStep": e["coupling_steps"],
+                          "endTime": end, "coupledStart": t0, "coupledEnd": full,
                           "steadyTolerance": 0, "writeInterval": e["frame_intervals"]})
     fix_purge(case)
     run_solver(case, launch, log="filtrationFoam.coupled")                 # phase 2: the cloud
@@ -239,7 +239,7 @@ def resume(e, out_dir, launch):
     latest = latest_time(case)
     if float(latest) <= t0 or not (case / "liggghts" / f"{latest}.restart").exists():
         raise UsageError(f"resume: {case} has no written coupled state (liggghts/{latest}.restart)")
-    set_parameters(case, {"endTime": t0 + e["intervals"] * e["coupling_interval"]})
+    set_parameters(case, {"endTime": float(read_parameters(case)["coupledEnd"])})
     run_solver(case, launch, log=f"filtrationFoam.coupled.{latest}")
     return with_settled_flow(outputs(case, e, t0, stopped=False), case, e, launch)
 
@@ -302,7 +302,15 @@ def outputs(case, e, t0, stopped):
             "pressure_drop_series": dp, "captured_mass_kg": counts["captured"] * mass,
             "captured_series": [[t, c, c * mass] for t, c, *_ in series],
             "efficiency": counts["captured"] / max(1, counts["captured"] + counts["escaped_outlet"]),
-            "efficiency_series": efficiency, "vtk": vtk, "coupling_plan": coupling_plan(case)}
+            "efficiency_series": efficiency, "vtk": vtk, "coupling_plan": coupling_plan(case),
+            **coupled_timing_outputs(case)}
+
+
+def coupled_timing_outputs(case):
+    """The coupled phase's interval and DEM step, as the run's parameters hold them."""
+    p = read_parameters(case)
+    interval, steps = float(p["deltaT"]), int(p["demStepsPerFluidStep"])
+    return {"coupling_interval": interval, "coupling_steps": steps, "dem_dt": interval / steps}
 
 
 def coupling_plan(case):

@@ -29,8 +29,8 @@ without capture (the mesh's symmetry planes), x = 0 and x = length `filtration/b
 Two phases as fibreArray: the clean flow to steady state (its pressure drop against Davies'
 correlation for the mat, references.davies_pressure_drop), then filtrationFoam runs on coupled.
 The coupling interval is set after the clean solve: at most a/U/steps_per_radius, and at most
-particle_cfl cells of the clean flow per interval (max |u| / cbrt(V) over the cells: the coupling
-refuses above 0.5); the DEM step is at most half a particle radius at the clean flow's top speed.
+particle_cfl cells of the clean flow per interval (its Courant number; the coupling refuses above
+0.5); the DEM step is at most half a particle radius at the clean flow's top speed (coupled_timing).
 These run-time values (coupling_interval, dem_dt, coupling_steps, intervals) are written into the
 run's parameters and outputs.
 Outputs: those of fibreArray (counts, pressure-drop series and rise, captured series, efficiency,
@@ -50,9 +50,9 @@ from ..params import Param, UsageError, positive
 from . import particle_physics
 from .base import Case, RunFailed
 from .fibre_array import DEPOSIT, cloud, coupled_solution, fix_purge, outputs, write_plugging_deck
+from .coupled_timing import PARTICLE_CFL, clean_flow_rates, coupling_timing
 from .flow_common import FLUID, solver_parameters
-from .foam import (latest_time, prepare_case, read_internal_field, read_pressure_drop, run_app, run_solver,
-                   set_parameters)
+from .foam import latest_time, prepare_case, read_pressure_drop, run_app, run_solver, set_parameters
 
 PARAMETERS = [
     Param("n_fibres", 8, "1", "fibres of the generated mat", lo=1, hi=100),
@@ -78,8 +78,7 @@ PARAMETERS = [
     *DEPOSIT,
     positive("steps_per_radius", 2.0, "1", "fluid samples (coupling intervals) per fibre-radius transit a/U, "
              "at least (particle_cfl may ask for more)"),
-    Param("particle_cfl", 0.4, "1", "largest |u| dt / d_cell of the clean flow per coupling interval "
-          "(the coupling refuses above 0.5)", lo=0.0, hi=0.5, lo_open=True),
+    PARTICLE_CFL,
     Param("flow_iterations", 1, "1", "PIMPLE iterations of the flow per coupling interval", lo=1),
     positive("max_transits", 3.0, "1", "longest coupled run, in domain transit times at U"),
     Param("frames", 5, "1", "VTK frames (particles and fields) per domain transit time", lo=1),
@@ -91,7 +90,6 @@ PARAMETERS = [
     positive("dt_viscous", 10.0, "1", "clean-flow solve: time step in viscous times W^2/nu"),
 ]
 
-STEP_IN_RADII = 0.5        # DEM step: at most this many particle radii at the clean flow's top speed
 # snapped cells are up to ~40 degrees non-orthogonal, but the flow is iterated to steady in pseudo
 # time: the explicit correction converges with it (clean dp within 1e-5 of one corrector's)
 NON_ORTHOGONAL = 0
@@ -356,28 +354,6 @@ def inside_points(e, mat):
     return pts
 
 
-def max_speed_per_cell(case):
-    """max over cells of |u| / cbrt(V) of the latest time (the coupling plan's CFL figure)."""
-    run_app(case, "postProcess", args=["-func", "writeCellVolumes", "-latestTime"])
-    volumes = read_internal_field(case, "V")
-    speeds = read_internal_field(case, "U")
-    rate = max(math.sqrt(u * u + v * v + w * w) / vol ** (1 / 3) for (u, v, w), vol in zip(speeds, volumes))
-    top = max(math.sqrt(u * u + v * v + w * w) for u, v, w in speeds)
-    (Path(case) / latest_time(case) / "V").unlink()          # not a field of the solver
-    return rate, top
-
-
-def coupling_timing(e, rate, top_speed):
-    """Coupling interval and DEM step from the clean flow (see the module docstring)."""
-    interval = min(e["sample_interval"], e["particle_cfl"] / rate)
-    dem_max = STEP_IN_RADII * 0.5 * e["particle_diameter"] / max(top_speed, e["U"])
-    steps = max(1, math.ceil(interval / dem_max * (1 - 1e-9)))
-    transit = e["transit_time"] / interval
-    return {"clean_max_speed_per_cell": rate, "clean_max_speed": top_speed, "coupling_interval": interval,
-            "coupling_steps": steps, "dem_dt": interval / steps, "intervals": math.ceil(e["end_time"] / interval),
-            "frame_intervals": max(1, round(transit / e["frames"])), "series_intervals": max(1, round(transit / 200))}
-
-
 def execute(e, out_dir, launch):
     out_dir = Path(out_dir)
     timings = {}
@@ -388,12 +364,12 @@ def execute(e, out_dir, launch):
         shutil.rmtree(mesh_case)
     grid = mesh(e, mat, mesh_case)
     timings["mesh"] = time.perf_counter() - t
-    darcy = {"darcyModel": e["darcy"], "depotC": e["depot_C"], "particleDiameter": e["particle_diameter"],
+    darcy = {"darcyModel": e["darcy"], "depotC": e["depot_C"] or "auto", "pluggedFlux": e["plugged_flux"], "particleDiameter": e["particle_diameter"],
              "maxSolidFraction": e["max_solid_fraction"],
              "depositMode": "continuous" if e["darcy"] == "kozenyCarman" else "paper"}
     parameters = {**solver_parameters(e, e["width"], NON_ORTHOGONAL), **darcy, "U": e["U"], "np": launch.np,
                   "decomposition": (launch.np, 1, 1), "coupling": "none", "deck": '"none"',
-                  "demStepsPerFluidStep": 1, "dragLaw": e["drag_law"]}
+                  "demStepsPerFluidStep": 1, **particle_physics.coupling_parameters(e)}
     case = prepare_case("fibreMat", out_dir, parameters)
     shutil.copytree(mesh_case / "constant" / "polyMesh", case / "constant" / "polyMesh")
     wall_stl = fm.write_stl(case / "fibres_dem.stl", dem_wall_triangles(
@@ -405,7 +381,7 @@ def execute(e, out_dir, launch):
     clean = read_pressure_drop(case)
     timings["clean_flow"] = time.perf_counter() - t
     t0 = float(latest_time(case))
-    e.update(coupling_timing(e, *max_speed_per_cell(case)))
+    e.update(coupling_timing(e, *clean_flow_rates(case, latest_time(case))))
     deck = write_deck(case, e, wall_stl, inside_points(e, mat) if mat else [])
     coupled_solution(case, e["flow_iterations"])
     set_parameters(case, {"coupling": "liggghts", "deck": f'"{deck}"', "startFrom": "latestTime",
@@ -435,7 +411,6 @@ def execute(e, out_dir, launch):
             "mat_solid_fraction": alpha, "clean_steps": len(clean),
             "reference_clean_pressure_drop_pa": reference,
             "clean_pressure_drop_error": (res["clean_pressure_drop_pa"] - reference) / reference,
-            "coupling_interval": e["coupling_interval"], "dem_dt": e["dem_dt"],
             "mesh_times_s": grid["times"], "timings_s": timings}
 
 

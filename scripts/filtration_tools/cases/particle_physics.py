@@ -24,6 +24,7 @@ from ..params import Param, UsageError
 
 HAMAKER_OIL = 2.0e-21        # J, silica / hydrocarbon / glass
 CONTACT_DISTANCE = 0.4e-9    # m
+PRESSURE_FORCES = ("undisturbedStress", "paper", "none")
 
 
 def van_der_waals_sphere_plane(diameter, hamaker=HAMAKER_OIL, z0=CONTACT_DISTANCE):
@@ -52,7 +53,20 @@ def parameters(fibre_model="fibre", fibre_friction=0.3, sticking_force=None,
         Param("elasticity", elasticity, "1", "normal elasticity E of impacts (Eq. 16, 20)", lo=0.0, hi=1.0),
         Param("gravity", gravity, "m/s^2", "gravity vector gx,gy,gz; the particles feel (1 - rho_f/rho_p) m g"),
         Param("drag_law", drag_law, "", "drag law (coupling/core/drag_laws.h)", choices=references.DRAG_LAWS),
+        Param("pressure_force", "undisturbedStress", "", "fluid force besides drag (coupling/core/"
+              "pressure_force.h): undisturbedStress (pressure and viscous stress of the undisturbed flow), "
+              "paper (Eq. 22-24: auxiliary-point pressure alone), none", choices=PRESSURE_FORCES),
+        Param("auxiliary_point_count", 48, "1", "auxiliary points M of a particle larger than its cell "
+              "(even; multiples of 24 are exact for linear pressure)", lo=6),
     ]
+
+
+def coupling_parameters(e):
+    """The couplingProperties entries of the shared parameters ($dragLaw, ... in the templates)."""
+    if e["auxiliary_point_count"] % 2:
+        raise UsageError(f"parameter 'auxiliary_point_count': {e['auxiliary_point_count']} must be even")
+    return {"dragLaw": e["drag_law"], "pressureForce": e["pressure_force"],
+            "auxiliaryPointCount": e["auxiliary_point_count"]}
 
 
 def gravity_vector(e):

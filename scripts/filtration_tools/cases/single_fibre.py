@@ -231,7 +231,7 @@ def run_solved(e, out_dir, launch):
     parameters = {**fibre_cell.solver_parameters(e, cell.side, fibre_cell.NON_ORTHOGONAL), "U": e["U"],
                   "np": launch.np, "decomposition": (launch.np, 1, 1), "coupling": "none",
                   "deck": '"none"', "demStepsPerFluidStep": e["coupling_interval"],
-                  "interpolation": e["interpolation"], "dragLaw": e["drag_law"]}
+                  "interpolation": e["interpolation"], **particle_physics.coupling_parameters(e)}
     case = prepare_case(["fibreCell", "singleFibre"], out_dir, parameters)
     (case / "system" / "blockMeshDict").write_text(block_mesh_dict(cell))
     run_app(case, "blockMesh")

@@ -1,0 +1,41 @@
+"""Coupling interval and DEM step of a coupled scene, chosen from its clean flow (fibreArray, fibreMat).
+
+The coupling interval is at most the scene's `sample_interval` and at most `particle_cfl` over the
+clean flow's Courant rate, max over cells of 0.5 sum_f |phi_f| / V (sum_i |u_i| / h_i on a hex; the
+figure the coupling plan refuses above 0.5, blind to a 2D slab's depth). The DEM step is at most
+STEP_IN_RADII particle radii at the clean flow's top speed, a whole number of them per interval.
+"""
+import math
+from pathlib import Path
+
+from ..params import Param
+from .foam import read_internal_field, run_app
+
+STEP_IN_RADII = 0.5
+
+PARTICLE_CFL = Param("particle_cfl", 0.4, "1", "largest Courant number of the clean flow per coupling "
+                     "interval, cells a particle crosses (the coupling refuses above 0.5)",
+                     lo=0.0, hi=0.5, lo_open=True)
+
+
+def clean_flow_rates(case, time):
+    """(max over cells of 0.5 sum_f |phi_f| / V [1/s], max |u| [m/s]) of an ASCII time folder."""
+    run_app(case, "postProcess", args=["-func", "CourantNo", "-time", time])
+    folder = Path(case) / time
+    text = (folder / "uniform" / "time").read_text()
+    delta_t = float(text.split("deltaT", 1)[1].split(";", 1)[0])   # the Courant number's own step
+    rate = max(read_internal_field(case, "Co", time)) / delta_t
+    (folder / "Co").unlink()                                         # not a field of the solver
+    top = max(math.sqrt(u * u + v * v + w * w) for u, v, w in read_internal_field(case, "U", time))
+    return rate, top
+
+
+def coupling_timing(e, rate, top_speed):
+    """Coupling interval, DEM step and the interval counts of the run (frames, series rows)."""
+    interval = min(e["sample_interval"], e["particle_cfl"] / rate)
+    dem_max = STEP_IN_RADII * 0.5 * e["particle_diameter"] / max(top_speed, e["U"])
+    steps = max(1, math.ceil(interval / dem_max * (1 - 1e-9)))
+    transit = e["transit_time"] / interval
+    return {"clean_courant_rate": rate, "clean_max_speed": top_speed, "coupling_interval": interval,
+            "coupling_steps": steps, "dem_dt": interval / steps, "intervals": math.ceil(e["end_time"] / interval),
+            "frame_intervals": max(1, round(transit / e["frames"])), "series_intervals": max(1, round(transit / 200))}
