@@ -5,6 +5,7 @@
 #include "wallPolyPatch.H"
 #include "darcyResistance.H"
 #include "seriesPressureGradient.H"
+#include "sphere_box_overlap.h"
 
 const Foam::Enum<Foam::foamFluidField::interpolationType> Foam::foamFluidField::interpolationNames
 ({
@@ -307,6 +308,13 @@ double Foam::foamFluidField::sphereOverlapFraction(long cell, const Filtration::
     }
     if (near >= r*r) return 0.0;
     if (far <= r*r) return 1.0;
+    const scalar Vc = mesh_.V()[cell];
+    if (mag(bb.volume() - Vc) < 1e-9*Vc)      // the cell is its bounding box: exact (a 2D slab's too)
+    {
+        const Filtration::Vec3 lo{bb.min().x(), bb.min().y(), bb.min().z()}, hi{bb.max().x(), bb.max().y(), bb.max().z()};
+        return min(1.0, Filtration::sphereBoxVolume(lo, hi, c, r)/Vc);
+    }
+    if (emptyDir_ < 0 && 2*r < cmptMin(bb.span())) return smallSphereOverlap(cell, bb, x, r);
     const auto& samples = overlapSamples(cell);
     if (samples.empty()) return 0.0;
     scalar inside = 0;
@@ -327,6 +335,33 @@ double Foam::foamFluidField::sphereOverlapFraction(long cell, const Filtration::
         inside += max(scalar(0), min(z + h, zhi) - max(z - h, zlo))/(zhi - zlo);
     }
     return inside/samples.size();
+}
+
+double Foam::foamFluidField::smallSphereOverlap(label cell, const boundBox& bb, const point& x, scalar r) const
+{
+    // a sphere smaller than its (not box-shaped) cell: exact when it lies inside the convex cell,
+    // else n^3 samples of its intersection with the cell's bounding box (the cell's own 6^3
+    // samples lose such spheres: d = h/2 kept 0.96 of their volume; the sphere-aligned grid is
+    // biased by the rim's quantisation, +0.8 % of a whole sphere at n = 12)
+    const scalar Vs = 4.0/3.0*constant::mathematical::pi*pow3(r), Vc = mesh_.V()[cell];
+    bool inside = true;
+    for (const label f : mesh_.cells()[cell])
+    {
+        const vector n = (mesh_.faceOwner()[f] == cell ? 1 : -1)*mesh_.faceAreas()[f]/mag(mesh_.faceAreas()[f]);
+        if (((mesh_.faceCentres()[f] - x) & n) < r) { inside = false; break; }
+    }
+    if (inside) return Vs/Vc;
+    const boundBox box(max(bb.min(), x - vector::uniform(r)), min(bb.max(), x + vector::uniform(r)));
+    const int n = 12;
+    label count = 0;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+            for (int k = 0; k < n; ++k)
+            {
+                const point s(box.min() + cmptMultiply(box.span(), vector((i + 0.5)/n, (j + 0.5)/n, (k + 0.5)/n)));
+                count += magSqr(s - x) < r*r && mesh_.pointInCell(s, cell);
+            }
+    return min(1.0, scalar(count)/(n*n*n)*box.volume()/Vc);
 }
 
 void Foam::foamFluidField::addMomentumSource(long cell, double Ksp, const Filtration::Vec3& F)

@@ -87,6 +87,7 @@ private:
     // (single precision: 6^3 samples are 2.6 kB a cell; 2D: 12^2), for sphereOverlapFraction
     mutable std::unordered_map<label, std::vector<FixedList<float, 3>>> overlapSamples_;
     const std::vector<FixedList<float, 3>>& overlapSamples(label cell) const;
+    double smallSphereOverlap(label cell, const boundBox& bb, const point& x, scalar r) const;
 
     static constexpr int maxWalk_ = 64;     // cells walked from the hint before searching
 
