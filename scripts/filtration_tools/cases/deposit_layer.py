@@ -29,6 +29,8 @@ PARAMETERS = [
     positive("cell_size", 2.0e-5, "m", "cell size (cubic cells)"),
     positive("U", 1.0e-4, "m/s", "inlet (superficial) velocity"),
     Param("smoothing", 1.0, "1", "deposit smoothing length in particle diameters (0: none)", lo=0.0),
+    Param("darcy", "kozenyCarman", "", "deposit resistance and reference (vanDerHoef: random arrays)",
+          choices=("kozenyCarman", "vanDerHoef")),
     *FLUID,
     # the deposits are pinned (immobilised, no contacts): of the shared particle physics only the
     # drag law matters, for the momentum feedback of the coupling
@@ -91,7 +93,7 @@ def execute(e, out_dir, launch):
         **params, "L": 3 * L, "W": W, "nx": 3 * e["layer_cells"], "ny": e["width_cells"], "U": e["U"],
         "particleDiameter": d, "np": launch.np, "decomposition": (launch.np, 1, 1),
         "deck": f'"{Path(out_dir) / "case" / "in.depositLayer"}"', "depositSmoothing": e["smoothing"] * d,
-        "dragLaw": e["drag_law"]})
+        "dragLaw": e["drag_law"], "darcyModel": e["darcy"]})
     rng = random.Random(next_prime(10007 + e["seed"]))
     atoms = Path(case) / "particles.lmp"
     atoms.write_text("".join(f"create_atoms 1 single {rng.uniform(L, 2 * L)!r} {rng.uniform(0, W)!r} "
@@ -102,8 +104,12 @@ def execute(e, out_dir, launch):
                                 dt=params["deltaT"]))
     run_app(case, "blockMesh")
     run_solver(case, launch)
-    k = references.kozeny_carman_permeability(d, e["layer_solid_fraction"])
-    out = flow_outputs(read_pressure_drop(case), references.darcy_pressure_drop(e["mu"], e["U"], L, k))
+    phi = e["layer_solid_fraction"]
+    if e["darcy"] == "kozenyCarman":
+        reference = references.darcy_pressure_drop(e["mu"], e["U"], L, references.kozeny_carman_permeability(d, phi))
+    else:
+        reference = references.sphere_bed_pressure_drop(references.van_der_hoef_drag(phi), phi, e["mu"], e["U"], d, L)
+    out = flow_outputs(read_pressure_drop(case), reference)
     dem = json.loads((Path(case) / "dem.json").read_text())
     out.update(n_particles=e["n_particles"], deposited_count=int(dem["deposited"]),
                layer_solid_fraction=e["layer_solid_fraction"],

@@ -34,12 +34,15 @@ from .foam import (latest_time, prepare_case, read_parameters, read_pressure_dro
 # the deposit model of the plugging scenes (fibreArray, fibreMat)
 DEPOSIT = [
     Param("collisions", True, "", "particle-particle contacts (deposits grow as agglomerates only with them)"),
-    Param("darcy", "kozenyCarman", "", "deposit resistance", choices=("kozenyCarman", "depot")),
+    Param("darcy", "kozenyCarman", "", "deposit resistance (vanDerHoef: random sphere arrays, docs/coupling.md)",
+          choices=("kozenyCarman", "vanDerHoef", "depot")),
+    Param("deposit_kernel", 0.0, "1", "coarse-graining length of the solid fraction in particle diameters "
+          "(darcy kozenyCarman or vanDerHoef; 0: none; sphereBed: 2 takes vanDerHoef to 1.4 % at any d/h)", lo=0.0),
     Param("depot_C", 0.0, "kg/(m^3 s)", "darcy=depot: grad p = C depot u; 0: from each cell's size, so a "
           "plugged cell carries plugged_flux of its clear flux", lo=0.0),
     Param("plugged_flux", 0.01, "1", "darcy=depot, depot_C 0: a plugged cell's flux over its clear flux",
           lo=0.0, hi=1.0, lo_open=True, hi_open=True),
-    Param("max_solid_fraction", 0.95, "1", "kozenyCarman cap: a plugged cell stays finite", lo=0.0, hi=1.0,
+    Param("max_solid_fraction", 0.95, "1", "kozenyCarman, vanDerHoef cap: a plugged cell stays finite", lo=0.0, hi=1.0,
           lo_open=True, hi_open=True),
 ]
 
@@ -204,7 +207,8 @@ def execute(e, out_dir, launch):
     s = e["spacing"]
     darcy = {"darcyModel": e["darcy"], "depotC": e["depot_C"] or "auto", "pluggedFlux": e["plugged_flux"], "particleDiameter": e["particle_diameter"],
              "maxSolidFraction": e["max_solid_fraction"],
-             "depositMode": "continuous" if e["darcy"] == "kozenyCarman" else "paper"}
+             "depositMode": "paper" if e["darcy"] == "depot" else "continuous",
+             "depositSmoothing": 0.0 if e["darcy"] == "depot" else e["deposit_kernel"] * e["particle_diameter"]}
     parameters = {**solver_parameters(e, s), **darcy, "U": e["U"], "np": launch.np,
                   "decomposition": (launch.np, 1, 1), "coupling": "none", "deck": '"none"',
                   "demStepsPerFluidStep": 1, **particle_physics.coupling_parameters(e)}

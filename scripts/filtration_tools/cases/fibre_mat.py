@@ -366,7 +366,8 @@ def execute(e, out_dir, launch):
     timings["mesh"] = time.perf_counter() - t
     darcy = {"darcyModel": e["darcy"], "depotC": e["depot_C"] or "auto", "pluggedFlux": e["plugged_flux"], "particleDiameter": e["particle_diameter"],
              "maxSolidFraction": e["max_solid_fraction"],
-             "depositMode": "continuous" if e["darcy"] == "kozenyCarman" else "paper"}
+             "depositMode": "paper" if e["darcy"] == "depot" else "continuous",
+             "depositSmoothing": 0.0 if e["darcy"] == "depot" else e["deposit_kernel"] * e["particle_diameter"]}
     parameters = {**solver_parameters(e, e["width"], NON_ORTHOGONAL), **darcy, "U": e["U"], "np": launch.np,
                   "decomposition": (launch.np, 1, 1), "coupling": "none", "deck": '"none"',
                   "demStepsPerFluidStep": 1, **particle_physics.coupling_parameters(e)}

@@ -8,6 +8,7 @@ const Foam::Enum<Foam::darcyResistance::modelType> Foam::darcyResistance::modelN
     { modelType::none, "none" },
     { modelType::depot, "depot" },
     { modelType::kozenyCarman, "kozenyCarman" },
+    { modelType::vanDerHoef, "vanDerHoef" },
 });
 
 Foam::darcyResistance::darcyResistance(const fvMesh& mesh, const dictionary& dict)
@@ -67,7 +68,7 @@ Foam::darcyResistance::darcyResistance(const fvMesh& mesh, const dictionary& dic
         if (d_ <= 0 || phiMax_ <= 0 || phiMax_ >= 1)
         {
             FatalIOErrorInFunction(dict)
-                << "darcy kozenyCarman: particleDiameter (" << d_ << ") must be > 0 and "
+                << "darcy " << modelNames[model_] << ": particleDiameter (" << d_ << ") must be > 0 and "
                 << "maxSolidFraction (" << phiMax_ << ") in (0, 1)" << exit(FatalIOError);
         }
     }
@@ -117,6 +118,16 @@ Foam::tmp<Foam::volScalarField> Foam::darcyResistance::R
         // nu/k with k = d^2 (1-phi)^3 / (180 phi^2)
         const volScalarField phi(min(max(*field_, scalar(0)), phiMax_));
         tR.ref() = 180*nu*sqr(phi)/(dimensionedScalar("d2", dimArea, sqr(d_))*pow3(1 - phi));
+    }
+    else if (model_ == modelType::vanDerHoef)
+    {
+        // random arrays of spheres in Stokes flow (van der Hoef, Beetstra & Kuipers 2005, lattice
+        // Boltzmann): the drag on a sphere, over 3 pi mu d U_s, is F = 10 phi/(1-phi)^2
+        // + (1-phi)^2 (1 + 1.5 sqrt(phi)), and -grad p = 18 mu phi U_s F / ((1-phi) d^2):
+        // n Stokes drags as phi -> 0, Kozeny-Carman's 180 phi^2/(1-phi)^3 when dense
+        const volScalarField phi(min(max(*field_, scalar(0)), phiMax_));
+        const volScalarField F(10*phi/sqr(1 - phi) + sqr(1 - phi)*(1 + 1.5*sqrt(phi)));
+        tR.ref() = 18*nu*phi*F/(dimensionedScalar("d2", dimArea, sqr(d_))*(1 - phi));
     }
     return tR;
 }

@@ -14,19 +14,22 @@ Description
                       harder than clear (docs/coupling.md)
         kozenyCarman  R = nu / k,  k = d^2 (1 - phi)^3 / (180 phi^2),  phi = solidFraction,
                       capped at maxSolidFraction so a plugged cell stays finite
+        vanDerHoef    R = 18 nu phi F(phi) / ((1 - phi) d^2), F = 10 phi/(1-phi)^2 + (1-phi)^2 (1 + 1.5 sqrt phi)
+                      (random sphere arrays, van der Hoef et al. 2005): the Stokes drag of isolated
+                      spheres to Kozeny-Carman in a cake; same keys as kozenyCarman
 
     Example (constant/filtrationProperties):
     \verbatim
     darcy
     {
-        model            depot;      // none | depot | kozenyCarman
+        model            depot;      // none | depot | kozenyCarman | vanDerHoef
         C                auto;       // depot: [kg/(m3 s)] or auto (default)
         // pluggedFlux   0.01;       // depot, C auto: flux of a plugged cell over its clear flux
         // particleDiameter 5e-6;    // kozenyCarman: [m]
         // maxSolidFraction 0.95;    // kozenyCarman (default 0.95)
     }
     \endverbatim
-    depot reads 0/depot, kozenyCarman reads 0/solidFraction (volScalarField, 0..1);
+    depot reads 0/depot, kozenyCarman and vanDerHoef read 0/solidFraction (volScalarField, 0..1);
     the coupling layer overwrites them as particles deposit.
 \*---------------------------------------------------------------------------*/
 
@@ -43,7 +46,7 @@ namespace Foam
 class darcyResistance
 {
 public:
-    enum class modelType { none, depot, kozenyCarman };
+    enum class modelType { none, depot, kozenyCarman, vanDerHoef };
     static const Enum<modelType> modelNames;
 
 private:

@@ -1,0 +1,154 @@
+"""sphereBed: flow through fixed spheres filling a periodic cube, against the literature's bed drag.
+
+`arrangement` random (random sequential addition, periodic, at most solid fraction 0.35, where it
+still fills quickly; it jams near 0.38) or cubic (a simple cubic lattice of `box_size` / a cells
+per side, a = d (pi / (6 phi))^(1/3)). The cube [0, L]^3 is periodic on all sides and meshed with
+cubic cells h = d / size_ratio; the flow driver holds the superficial velocity U along x. The
+spheres are LIGGGHTS particles fixed as deposits (liggghts_input/in.sphereBed); the coupling turns
+their sphere-cell overlaps into the solid fraction, coarse-grains it over the kernel
+(1 - l^2 lap) f = raw, l = deposit_kernel x d, and the Darcy model carries their resistance
+(darcy vanDerHoef by default, or kozenyCarman).
+
+References (scripts/filtration_tools/references.py): van der Hoef et al. (2005) for random arrays
+and Zick & Homsy (1982) for cubic arrays (at their tabulated solid fractions), through
+-grad p = 18 mu phi U F / ((1 - phi) d^2). Outputs: pressure_drop_pa, bed_length_m, the
+references, the solid fraction of the deposit field (its mean and spread), and the bounds of the
+Darcy pressure drop of that field (Wiener: mu U L / <1/k> .. mu U L <1/k>, in series and in
+parallel; the flow lies between them).
+"""
+import math
+import random
+from pathlib import Path
+
+from .. import references
+from ..params import Param, UsageError, positive
+from .base import Case
+from .flow_common import FLUID, SOLVER, solver_parameters
+from .foam import latest_time, prepare_case, read_internal_field, read_pressure_drop, run_solver, run_app
+
+RSA_LIMIT = 0.35
+PARAMETERS = [
+    Param("arrangement", "random", "-", "sphere positions", choices=("random", "cubic")),
+    Param("solid_fraction", 0.2, "1", "solid fraction phi of the bed", lo=0.0, hi=math.pi / 6, lo_open=True),
+    Param("size_ratio", 1.0, "1", "sphere diameter over the cell size, d/h", lo=0.0, lo_open=True),
+    positive("particle_diameter", 2.0e-5, "m", "sphere diameter d"),
+    positive("box_size", 6.0, "1", "cube side in sphere diameters (cubic: rounded to whole lattice cells)"),
+    positive("U", 1.0e-4, "m/s", "superficial velocity along x"),
+    *FLUID,
+    Param("darcy", "vanDerHoef", "", "deposit resistance", choices=("vanDerHoef", "kozenyCarman")),
+    Param("deposit_kernel", 2.0, "1", "coarse-graining length l of the deposit field in sphere diameters (0: none; "
+          "kernel exp(-r/l)/(4 pi l^2 r), rms radius 2.45 l)",
+          lo=0.0),
+    Param("max_solid_fraction", 0.95, "1", "cap on a cell's solid fraction", lo=0.0, hi=1.0, lo_open=True,
+          hi_open=True),
+    Param("seed", 1, "1", "random arrangement", lo=0),
+    *SOLVER,
+]
+
+
+def derive(v):
+    e = dict(v)
+    d, phi = v["particle_diameter"], v["solid_fraction"]
+    if v["arrangement"] == "random":
+        if phi > RSA_LIMIT:
+            raise UsageError(f"solid_fraction {phi}: arrangement random fills by random sequential addition, "
+                             f"at most {RSA_LIMIT}")
+        L = v["box_size"] * d
+        n_spheres = max(1, round(phi * L**3 / (math.pi / 6 * d**3)))
+    else:
+        a = d * (math.pi / (6 * phi)) ** (1 / 3)
+        m = max(1, round(v["box_size"] * d / a))
+        L, n_spheres = m * a, m**3
+        e["lattice_cells"] = m
+    n = max(2, round(L * v["size_ratio"] / d))
+    e.update(bed_length=L, cells_per_side=n, cell_size=L / n, size_ratio=d * n / L, n_spheres=n_spheres,
+             bed_solid_fraction=n_spheres * math.pi / 6 * d**3 / L**3)
+    params = solver_parameters(e, L)
+    params["deltaT"] = min(params["deltaT"], 0.4 * e["cell_size"] / v["U"])   # the coupling's particle CFL
+    params["endTime"] = params["deltaT"] * v["max_steps"]
+    e["solver"] = params
+    return e
+
+
+def centres(e):
+    d, L = e["particle_diameter"], e["bed_length"]
+    if e["arrangement"] == "cubic":
+        m, a = e["lattice_cells"], e["bed_length"] / e["lattice_cells"]
+        return [((i + 0.5) * a, (j + 0.5) * a, (k + 0.5) * a) for i in range(m) for j in range(m) for k in range(m)]
+    rng = random.Random(20011 + e["seed"])
+    cells = max(1, int(L // d))
+    grid, points = {}, []
+    key = lambda p: tuple(int(c / L * cells) % cells for c in p)
+    for _ in range(2000 * e["n_spheres"]):
+        if len(points) == e["n_spheres"]:
+            return points
+        p = tuple(rng.uniform(0.0, L) for _ in range(3))
+        i, j, k = key(p)
+        near = (grid.get(((i + a) % cells, (j + b) % cells, (k + c) % cells), ())
+                for a in (-1, 0, 1) for b in (-1, 0, 1) for c in (-1, 0, 1))
+        if any(sum(min(abs(x - y), L - abs(x - y)) ** 2 for x, y in zip(p, q)) < d * d for g in near for q in g):
+            continue
+        grid.setdefault((i, j, k), []).append(p)
+        points.append(p)
+    raise UsageError(f"solid_fraction {e['solid_fraction']}: only {len(points)} of {e['n_spheres']} spheres "
+                     "fit by random sequential addition; lower it")
+
+
+def cell_resistance(e, phi):
+    """1/k of a cell's solid fraction [1/m^2] by the run's Darcy model (capped as the solver does)."""
+    phi = min(max(phi, 0.0), e["max_solid_fraction"])
+    if phi == 0.0:
+        return 0.0
+    if e["darcy"] == "kozenyCarman":
+        return 1.0 / references.kozeny_carman_permeability(e["particle_diameter"], phi)
+    return references.sphere_bed_pressure_drop(references.van_der_hoef_drag(phi), phi, 1.0, 1.0,
+                                               e["particle_diameter"], 1.0)
+
+
+def execute(e, out_dir, launch):
+    d, L, mu, U, phi = e["particle_diameter"], e["bed_length"], e["mu"], e["U"], e["bed_solid_fraction"]
+    out_dir = Path(out_dir)
+    case_dir = out_dir / "case"
+    case = prepare_case("sphereBed", out_dir, {
+        **e["solver"], "L": L, "n": e["cells_per_side"], "U": U, "darcyModel": e["darcy"], "particleDiameter": d,
+        "maxSolidFraction": e["max_solid_fraction"], "depositSmoothing": e["deposit_kernel"] * d,
+        "deck": f'"{case_dir / "in.sphereBed"}"', "np": launch.np, "decomposition": (launch.np, 1, 1)})
+    spheres = case / "spheres.lmp"
+    spheres.write_text("".join(f"create_atoms 1 single {x!r} {y!r} {z!r} units box\n" for x, y, z in centres(e)))
+    from ..paths import DECKS
+    head = {"L": L, "d": d, "mu": mu, "rho_f": e["rho_f"], "dt": e["solver"]["deltaT"], "from_file": 1}
+    (case / "in.sphereBed").write_text("".join(f"variable {k} equal {v!r}\n" for k, v in head.items())
+                                       + f'variable spheres string "{spheres}"\n'
+                                       + (DECKS / "in.sphereBed").read_text())
+    run_app(case, "blockMesh")
+    run_solver(case, launch)
+    rows = read_pressure_drop(case)
+    dp = rows[-1][1]
+    field = read_internal_field(case, "solidFraction")
+    mean = sum(field) / len(field)
+    resistance = [cell_resistance(e, f) for f in field]
+    series = mu * U * L * sum(resistance) / len(resistance)
+    parallel = mu * U * L / (sum(1.0 / r for r in resistance) / len(resistance)) if min(resistance) > 0 else 0.0
+    vdh = references.sphere_bed_pressure_drop(references.van_der_hoef_drag(phi), phi, mu, U, d, L)
+    kc = references.darcy_pressure_drop(mu, U, L, references.kozeny_carman_permeability(d, phi))
+    zh = None
+    if e["arrangement"] == "cubic":
+        try:
+            zh = references.sphere_bed_pressure_drop(references.zick_homsy_cubic_drag(phi), phi, mu, U, d, L)
+        except ValueError:
+            zh = None
+    reference = vdh if e["arrangement"] == "random" else zh
+    return {
+        "pressure_drop_pa": dp, "bed_length_m": L, "steps": len(rows), "superficial_velocity": rows[-1][2],
+        "reference_pressure_drop_pa": reference,
+        "pressure_drop_error": (dp - reference) / reference if reference else None,
+        "van_der_hoef_pressure_drop_pa": vdh, "zick_homsy_pressure_drop_pa": zh,
+        "kozeny_carman_pressure_drop_pa": kc,
+        "n_spheres": e["n_spheres"], "bed_solid_fraction": phi, "field_solid_fraction_mean": mean,
+        "field_solid_fraction_min": min(field), "field_solid_fraction_max": max(field),
+        "darcy_bounds_pa": [parallel, series],
+    }
+
+
+CASE = Case("sphereBed", "flow through fixed spheres filling a periodic cube vs van der Hoef / Zick & Homsy "
+            "(coupled, deposit field)", PARAMETERS, derive, execute)

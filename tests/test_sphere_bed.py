@@ -1,0 +1,68 @@
+"""sphereBed: fixed spheres filling a periodic cube, the deposit field's Darcy resistance
+(darcy vanDerHoef, coarse-grained over deposit_kernel 2 d) against the random-array drag of van der
+Hoef, Beetstra & Kuipers (2005), from sub-cell to cell-sized and larger spheres, sparse to dense.
+
+Checks per bed:
+- the deposit field holds the spheres' volume: its mean solid fraction against the bed's (sphere-box
+  overlaps exact to 1e-9, coupling/core/sphere_box_overlap.h; the kernel conserves to the linear
+  solver's tolerance);
+- the pressure drop lies within the Wiener bounds of its own field, mu U L / <k> .. mu U L <1/k>
+  (in parallel / in series; exact bounds of Darcy-Brinkman flow);
+- the pressure drop against van der Hoef's, within the width of those bounds (how far the
+  coarse-grained field is from uniform: the numerics of the kernel).
+"""
+import pytest
+
+from conftest import run_case
+
+
+def check_bed(res, check, label):
+    check(f"{label}: mean solid fraction of the deposit field", res["bed_solid_fraction"],
+          res["field_solid_fraction_mean"], 1e-9, rel=True)                 # measured 1e-13
+    lo, hi = res["darcy_bounds_pa"]
+    check(f"{label}: dp within its field's Darcy bounds [Pa]", 0.5 * (lo + hi), res["pressure_drop_pa"],
+          0.5 * (hi - lo))
+    check(f"{label}: dp against van der Hoef [Pa]", res["van_der_hoef_pressure_drop_pa"], res["pressure_drop_pa"],
+          hi - lo)
+    print(f"  {label}: dp {res['pressure_drop_pa']:.5g} Pa, van der Hoef {res['van_der_hoef_pressure_drop_pa']:.5g} "
+          f"({res['pressure_drop_error']:+.2%}), Kozeny-Carman {res['kozeny_carman_pressure_drop_pa']:.5g} Pa")
+
+
+@pytest.mark.e2e
+@pytest.mark.validate
+@pytest.mark.parametrize("size_ratio", [0.5, 1.0, 2.0])
+def test_random_bed_from_sub_cell_to_resolved_spheres(tmp_path, check, size_ratio):
+    """phi 0.2: d = h/2 (sub-cell), h (cell-sized: Kozeny-Carman without a kernel was -59 % in the
+    depositLayer scene), 2h. Measured -0.17 %, -0.15 %, -0.04 % (kernel 1 d: -1.3, -1.7, -0.6 %;
+    no kernel at d = h: -37 %; Kozeny-Carman at d = h: -27 %)."""
+    res = run_case("sphereBed", tmp_path / "run", f"size_ratio={size_ratio}")
+    check_bed(res, check, f"d/h {size_ratio}")
+
+
+@pytest.mark.e2e
+@pytest.mark.validate
+@pytest.mark.parametrize("phi", [0.05, 0.35])
+def test_random_bed_sparse_and_dense(tmp_path, check, phi):
+    """d = h: phi 0.05 (Kozeny-Carman gives 0.32 of the drag) and 0.35 (0.91)."""
+    res = run_case("sphereBed", tmp_path / "run", f"solid_fraction={phi}")
+    check_bed(res, check, f"phi {phi}")
+
+
+def test_dense_random_beds_are_refused(tmp_path):
+    from conftest import run_launcher
+    res = run_launcher("run", "sphereBed", "--out", tmp_path / "run", "--set", "solid_fraction=0.5")
+    assert res.returncode == 2 and "solid_fraction" in res.stderr + res.stdout, res.stdout + res.stderr
+
+
+@pytest.mark.e2e
+@pytest.mark.mpi
+def test_two_ranks_give_the_same_bed(tmp_path, check):
+    """d = 2h on 2 ranks (the cube split across the flow): the deposit field and the pressure drop
+    as on 1 rank, to the steady stop's 1e-10 per step (asserted 1e-6)."""
+    one = run_case("sphereBed", tmp_path / "np1", "size_ratio=2")
+    two = run_case("sphereBed", tmp_path / "np2", "size_ratio=2", np=2)
+    check("2 ranks vs 1: dp [Pa]", one["pressure_drop_pa"], two["pressure_drop_pa"], 1e-6, rel=True)
+    check("2 ranks vs 1: mean solid fraction", one["field_solid_fraction_mean"], two["field_solid_fraction_mean"],
+          1e-9, rel=True)
+    print(f"  wall time: 1 rank {one['wall_time_s']:.2f} s, 2 ranks {two['wall_time_s']:.2f} s "
+          f"(ratio {two['wall_time_s'] / one['wall_time_s']:.2f})")
