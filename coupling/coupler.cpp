@@ -276,9 +276,19 @@ void Coupler::feedback()
   std::copy(all, all + 6, depositMark_);
   std::vector<Sphere> local;
   for (const StuckSphere &s : stuck) local.push_back({{s.x[0], s.x[1], s.x[2]}, s.r});
+  const bool drag = settings_.depositMode == DepositMode::continuous && fluid_.wantsDepositDrag();
+  const std::vector<CellFractions> overlaps =
+      settings_.depositMode == DepositMode::continuous ? sphereOverlaps(fluid_, local) : std::vector<CellFractions>{};
   fluid_.clearDeposit();
-  for (const auto &c : depositCells(fluid_, local, settings_.depositMode)) fluid_.setDeposit(c.first, c.second);
+  const std::map<long, double> solid = depositCells(fluid_, local, settings_.depositMode, overlaps);
+  for (const auto &c : solid) fluid_.setDeposit(c.first, c.second);
   fluid_.finishDeposit();
+  if (drag) {
+    fluid_.clearDepositDrag();
+    for (const auto &c : depositDragCells(fluid_, local, overlaps, solid, settings_.mu / fluid_.density()))
+      fluid_.setDepositDrag(c.first, c.second);
+    fluid_.finishDepositDrag();
+  }
 }
 
 }  // namespace Filtration

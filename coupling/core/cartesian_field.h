@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <vector>
 #include "fluid_field.h"
+#include "sphere_box_overlap.h"
 
 namespace Filtration {
 
@@ -69,6 +70,7 @@ public:
     std::fill(F_.begin(), F_.end(), Vec3{0, 0, 0});
   }
   void setDeposit(long c, double value) override { deposit_[c] = value; }
+  double deposit(long c) const override { return deposit_[c]; }
   void clearDeposit() override { std::fill(deposit_.begin(), deposit_.end(), 0.0); }
 
   std::vector<long> cellsInBox(const Vec3 &lo, const Vec3 &hi) const override
@@ -85,15 +87,13 @@ public:
     return cells;
   }
 
-  //- Box-sphere overlap by recursive bisection of the box: boxes wholly inside or outside are
-  //  exact, the rest split down to depth `maxDepth` and taken by their centre (error ~ the
-  //  sphere's surface times the finest box size).
+  //- Box-sphere overlap, exact (sphere_box_overlap.h).
   double sphereOverlapFraction(long c, const Vec3 &centre, double radius) const override
   {
     const Vec3 m = cellCentre(c);
     Vec3 lo, hi;
     for (int k = 0; k < 3; ++k) { lo[k] = m[k] - 0.5 * h_[k]; hi[k] = m[k] + 0.5 * h_[k]; }
-    return boxInSphere(lo, hi, centre, radius, 0);
+    return std::min(1.0, sphereBoxVolume(lo, hi, centre, radius) / cellVolume(c));
   }
 
   const std::vector<double> &Ksp() const { return Ksp_; }
@@ -102,37 +102,6 @@ public:
   const Vec3 &spacing() const { return h_; }
 
 private:
-  static constexpr int maxDepth = 7;
-
-  static double boxInSphere(const Vec3 &lo, const Vec3 &hi, const Vec3 &c, double r, int depth)
-  {
-    double near2 = 0.0, far2 = 0.0;
-    for (int k = 0; k < 3; ++k) {
-      const double dn = std::max({lo[k] - c[k], 0.0, c[k] - hi[k]});
-      const double df = std::max(std::fabs(lo[k] - c[k]), std::fabs(hi[k] - c[k]));
-      near2 += dn * dn;
-      far2 += df * df;
-    }
-    if (near2 >= r * r) return 0.0;
-    if (far2 <= r * r) return 1.0;
-    if (depth == maxDepth) {
-      double d2 = 0.0;
-      for (int k = 0; k < 3; ++k) d2 += std::pow(0.5 * (lo[k] + hi[k]) - c[k], 2);
-      return d2 < r * r ? 1.0 : 0.0;
-    }
-    double sum = 0.0;
-    for (int oct = 0; oct < 8; ++oct) {
-      Vec3 a, b;
-      for (int k = 0; k < 3; ++k) {
-        const double mid = 0.5 * (lo[k] + hi[k]);
-        a[k] = (oct >> k) & 1 ? mid : lo[k];
-        b[k] = (oct >> k) & 1 ? hi[k] : mid;
-      }
-      sum += boxInSphere(a, b, c, r, depth + 1);
-    }
-    return sum / 8.0;
-  }
-
   Vec3 lo_, hi_, h_;
   std::array<int, 3> n_;
   double rho_;

@@ -53,6 +53,15 @@ public:
   virtual void clearDeposit() = 0;
   virtual void setDeposit(long cell, double value) = 0;
   virtual void finishDeposit() {}
+  //- The deposit field after finishDeposit (smoothed, capped as the Darcy model caps it).
+  virtual double deposit(long cell) const = 0;
+  //- A Darcy model that takes each deposit's own drag (darcy particleDrag): the coupler then
+  //  sets the kinematic resistance R [1/s] per cell the same way (clear, set, finish: smoothed
+  //  like the deposit field, so the total stays the sum of the deposits' drags).
+  virtual bool wantsDepositDrag() const { return false; }
+  virtual void clearDepositDrag() {}
+  virtual void setDepositDrag(long, double) {}
+  virtual void finishDepositDrag() {}
 };
 
 }  // namespace Filtration

@@ -71,9 +71,53 @@ TEST(DepositField, ContinuousModeConservesTheParticleVolume)
   const double exact = 4.0 / 3.0 * M_PI * std::pow(s.radius, 3);
   std::printf("  sphere volume %.6e, sum of overlaps %.6e, relative error %.2e, %zu cells\n", exact, volume,
               volume / exact - 1.0, cells.size());
-  // worst case surface x h/128 / V = 1.4 %; the centre test at the finest boxes is unbiased, so
-  // the errors cancel far below that (1e-7 seen): 1e-4 still catches any lost or doubled box
-  EXPECT_NEAR(volume / exact, 1.0, 1e-4);
+  // exact overlaps (sphere_box_overlap.h, 1e-9 of a cut cell at worst): round-off left
+  EXPECT_NEAR(volume / exact, 1.0, 1e-9);
+}
+
+TEST(DepositField, ParticleDragOfAnIsolatedSphereIsStokes)
+{
+  // alone in its neighbourhood (phi_i = 0 without itself): F(0) = 1, so the cells carry
+  // sum R_c V_c = 3 pi nu d, Stokes' drag over rho, the whole of it
+  CartesianField fluid = uniformFlow({0, 0, 0}, 24);
+  const Sphere s{{4.37e-4, 5.21e-4, 6.05e-4}, 0.6e-4};
+  const auto overlaps = sphereOverlaps(fluid, {s});
+  const auto solid = depositCells(fluid, {s}, DepositMode::continuous, overlaps);
+  const double nu = 0.05 / 850.0;
+  double total = 0.0;
+  for (const auto &c : depositDragCells(fluid, {s}, overlaps, solid, nu)) total += c.second * fluid.cellVolume(c.first);
+  const double stokes = 3.0 * M_PI * nu * 2.0 * s.radius;
+  std::printf("  isolated sphere: sum R V %.10e, 3 pi nu d %.10e, relative error %.2e\n", total, stokes,
+              total / stokes - 1.0);
+  EXPECT_NEAR(total / stokes, 1.0, 1e-9);
+}
+
+TEST(DepositField, ParticleDragOfALatticeIsVanDerHoefs)
+{
+  // a simple cubic lattice filling the box, 2 cells per lattice cell: phi_i of each sphere is
+  // the lattice's phi up to the ball's quantisation of the lattice; each sphere carries
+  // 3 pi nu d F(phi_i) / (1 - phi_i), F of van der Hoef et al. (2005, bed_drag.h)
+  const int m = 12;
+  CartesianField fluid = uniformFlow({0, 0, 0}, 2 * m);
+  const double a = 1e-3 / m, r = 0.3 * a, phi = 4.0 / 3.0 * M_PI * r * r * r / (a * a * a);
+  std::vector<Sphere> lattice;
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < m; ++j)
+      for (int k = 0; k < m; ++k) lattice.push_back({{(i + 0.5) * a, (j + 0.5) * a, (k + 0.5) * a}, r});
+  const auto overlaps = sphereOverlaps(fluid, lattice);
+  const auto solid = depositCells(fluid, lattice, DepositMode::continuous, overlaps);
+  const double nu = 0.05 / 850.0;
+  // the sphere in the middle, away from the box's sides: its cells carry its drag
+  const size_t mid = (m / 2 * m + m / 2) * m + m / 2;
+  const auto drag = depositDragCells(fluid, {lattice[mid]}, {overlaps[mid]}, solid, nu);
+  double total = 0.0;
+  for (const auto &c : drag) total += c.second * fluid.cellVolume(c.first);
+  const double ref = bedSphereResistance(nu, 2.0 * r, phi);
+  std::printf("  lattice phi %.4f: sphere's drag %.6e, van der Hoef's %.6e, relative %.3e\n", phi, total, ref,
+              total / ref - 1.0);
+  // the ball of 6 radii holds 1/phi_ball of ~ (6 r)^3 4/3 pi / a^3 = 20 lattice spheres, cut by
+  // its rim: the rim's quantisation is about a sphere in 20, so phi_i within 5 %, F within 6 %
+  EXPECT_NEAR(total / ref, 1.0, 0.06);
 }
 
 TEST(DepositField, UnknownModeListsValidOnes)

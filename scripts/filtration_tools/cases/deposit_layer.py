@@ -30,7 +30,7 @@ PARAMETERS = [
     positive("U", 1.0e-4, "m/s", "inlet (superficial) velocity"),
     Param("smoothing", 1.0, "1", "deposit smoothing length in particle diameters (0: none)", lo=0.0),
     Param("darcy", "kozenyCarman", "", "deposit resistance and reference (vanDerHoef: random arrays)",
-          choices=("kozenyCarman", "vanDerHoef")),
+          choices=("kozenyCarman", "vanDerHoef", "particleDrag")),
     *FLUID,
     # the deposits are pinned (immobilised, no contacts): of the shared particle physics only the
     # drag law matters, for the momentum feedback of the coupling

@@ -35,7 +35,7 @@ from .foam import (latest_time, prepare_case, read_parameters, read_pressure_dro
 DEPOSIT = [
     Param("collisions", True, "", "particle-particle contacts (deposits grow as agglomerates only with them)"),
     Param("darcy", "kozenyCarman", "", "deposit resistance (vanDerHoef: random sphere arrays, docs/coupling.md)",
-          choices=("kozenyCarman", "vanDerHoef", "depot")),
+          choices=("kozenyCarman", "vanDerHoef", "particleDrag", "depot")),
     Param("deposit_kernel", 0.0, "1", "coarse-graining length of the solid fraction in particle diameters "
           "(darcy kozenyCarman or vanDerHoef; 0: none; sphereBed: 2 takes vanDerHoef to 1.4 % at any d/h)", lo=0.0),
     Param("depot_C", 0.0, "kg/(m^3 s)", "darcy=depot: grad p = C depot u; 0: from each cell's size, so a "

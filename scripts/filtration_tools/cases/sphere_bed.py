@@ -7,7 +7,7 @@ cubic cells h = d / size_ratio; the flow driver holds the superficial velocity U
 spheres are LIGGGHTS particles fixed as deposits (liggghts_input/in.sphereBed); the coupling turns
 their sphere-cell overlaps into the solid fraction, coarse-grains it over the kernel
 (1 - l^2 lap) f = raw, l = deposit_kernel x d, and the Darcy model carries their resistance
-(darcy vanDerHoef by default, or kozenyCarman).
+(darcy vanDerHoef by default; particleDrag: each sphere's own drag; or kozenyCarman).
 
 References (scripts/filtration_tools/references.py): van der Hoef et al. (2005) for random arrays
 and Zick & Homsy (1982) for cubic arrays (at their tabulated solid fractions), through
@@ -35,7 +35,7 @@ PARAMETERS = [
     positive("box_size", 6.0, "1", "cube side in sphere diameters (cubic: rounded to whole lattice cells)"),
     positive("U", 1.0e-4, "m/s", "superficial velocity along x"),
     *FLUID,
-    Param("darcy", "vanDerHoef", "", "deposit resistance", choices=("vanDerHoef", "kozenyCarman")),
+    Param("darcy", "vanDerHoef", "", "deposit resistance", choices=("vanDerHoef", "particleDrag", "kozenyCarman")),
     Param("deposit_kernel", 2.0, "1", "coarse-graining length l of the deposit field in sphere diameters (0: none; "
           "kernel exp(-r/l)/(4 pi l^2 r), rms radius 2.45 l)",
           lo=0.0),
@@ -126,7 +126,10 @@ def execute(e, out_dir, launch):
     dp = rows[-1][1]
     field = read_internal_field(case, "solidFraction")
     mean = sum(field) / len(field)
-    resistance = [cell_resistance(e, f) for f in field]
+    if e["darcy"] == "particleDrag":     # the solver's own R per cell, 1/k = R / nu
+        resistance = [r * e["rho_f"] / mu for r in read_internal_field(case, "depositDrag")]
+    else:
+        resistance = [cell_resistance(e, f) for f in field]
     series = mu * U * L * sum(resistance) / len(resistance)
     parallel = mu * U * L / (sum(1.0 / r for r in resistance) / len(resistance)) if min(resistance) > 0 else 0.0
     vdh = references.sphere_bed_pressure_drop(references.van_der_hoef_drag(phi), phi, mu, U, d, L)

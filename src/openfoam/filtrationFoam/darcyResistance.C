@@ -2,6 +2,7 @@
 #include "fvcSurfaceIntegrate.H"
 #include "surfaceFields.H"
 #include "extrapolatedCalculatedFvPatchFields.H"
+#include "zeroGradientFvPatchFields.H"
 
 const Foam::Enum<Foam::darcyResistance::modelType> Foam::darcyResistance::modelNames
 ({
@@ -9,6 +10,7 @@ const Foam::Enum<Foam::darcyResistance::modelType> Foam::darcyResistance::modelN
     { modelType::depot, "depot" },
     { modelType::kozenyCarman, "kozenyCarman" },
     { modelType::vanDerHoef, "vanDerHoef" },
+    { modelType::particleDrag, "particleDrag" },
 });
 
 Foam::darcyResistance::darcyResistance(const fvMesh& mesh, const dictionary& dict)
@@ -72,6 +74,17 @@ Foam::darcyResistance::darcyResistance(const fvMesh& mesh, const dictionary& dic
                 << "maxSolidFraction (" << phiMax_ << ") in (0, 1)" << exit(FatalIOError);
         }
     }
+    if (model_ == modelType::particleDrag)
+    {
+        drag_.reset
+        (
+            new volScalarField
+            (
+                IOobject("depositDrag", mesh.time().timeName(), mesh, IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE),
+                mesh, dimensionedScalar(dimless/dimTime, Zero), zeroGradientFvPatchScalarField::typeName
+            )
+        );
+    }
     field_.reset
     (
         new volScalarField
@@ -128,6 +141,11 @@ Foam::tmp<Foam::volScalarField> Foam::darcyResistance::R
         const volScalarField phi(min(max(*field_, scalar(0)), phiMax_));
         const volScalarField F(10*phi/sqr(1 - phi) + sqr(1 - phi)*(1 + 1.5*sqrt(phi)));
         tR.ref() = 18*nu*phi*F/(dimensionedScalar("d2", dimArea, sqr(d_))*(1 - phi));
+    }
+    else if (model_ == modelType::particleDrag)
+    {
+        // each deposit's own resistance, spread over its cells (coupling/core/deposit_field.h)
+        tR.ref() = *drag_;
     }
     return tR;
 }

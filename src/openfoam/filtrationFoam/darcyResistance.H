@@ -17,6 +17,10 @@ Description
         vanDerHoef    R = 18 nu phi F(phi) / ((1 - phi) d^2), F = 10 phi/(1-phi)^2 + (1-phi)^2 (1 + 1.5 sqrt phi)
                       (random sphere arrays, van der Hoef et al. 2005): the Stokes drag of isolated
                       spheres to Kozeny-Carman in a cake; same keys as kozenyCarman
+        particleDrag  R = depositDrag: each deposit's own drag beta_i = 3 pi mu d F(phi_i)/(1 - phi_i)
+                      (F as vanDerHoef, phi_i the solid fraction around it) spread over its cells
+                      by the coupling layer: the total is the deposits' drags whatever the
+                      smoothing (a kernel does not thin a cake); same keys
 
     Example (constant/filtrationProperties):
     \verbatim
@@ -46,7 +50,7 @@ namespace Foam
 class darcyResistance
 {
 public:
-    enum class modelType { none, depot, kozenyCarman, vanDerHoef };
+    enum class modelType { none, depot, kozenyCarman, vanDerHoef, particleDrag };
     static const Enum<modelType> modelNames;
 
 private:
@@ -59,7 +63,8 @@ private:
     scalar d_;                    // Kozeny-Carman particle diameter [m]
     scalar phiMax_;               // Kozeny-Carman cap on the solid fraction
     autoPtr<volScalarField> field_;   // depot or solidFraction
-    autoPtr<volScalarField> Av_;      // depot, C auto: sum_f |S_f| / (|d_f| V) per cell [1/m2]
+    autoPtr<volScalarField> Av_;
+    autoPtr<volScalarField> drag_;    // particleDrag: the deposits' resistance R [1/s]      // depot, C auto: sum_f |S_f| / (|d_f| V) per cell [1/m2]
 
 public:
     darcyResistance(const fvMesh& mesh, const dictionary& dict);
@@ -69,6 +74,10 @@ public:
 
     //- The deposit field the coupling layer writes (depot or solidFraction)
     volScalarField& field() { return *field_; }
+
+    //- particleDrag: the field the coupling layer writes R into; else null
+    volScalarField* dragField() { return drag_.valid() ? &drag_.ref() : nullptr; }
+    scalar maxSolidFraction() const { return phiMax_; }
 
     //- Kinematic resistance coefficient R [1/s]
     tmp<volScalarField> R(const dimensionedScalar& rho, const volScalarField& nu) const;

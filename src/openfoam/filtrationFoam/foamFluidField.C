@@ -25,6 +25,7 @@ Foam::foamFluidField::foamFluidField
     mesh_(U.mesh()), U_(U), p_(p), rho_(rho), nu_(nu), driver_(driver), darcy_(darcy), Ksp_(Ksp), F_(F),
     deposit_(darcy.active() ? &darcy.field() : nullptr),
     depositSmoothing_(depositSmoothing), rawDeposit_(mesh_.nCells(), 0),
+    drag_(darcy.dragField()), rawDrag_(drag_ ? mesh_.nCells() : 0, 0),
     interpolation_(interpolation), emptyDir_(-1), midPlane_(0), cellSize_(cellSizes(mesh_)),
     wallFace_(mesh_.nCells(), -1)
 {
@@ -395,19 +396,42 @@ void Foam::foamFluidField::setDeposit(long cell, double value)
 
 void Foam::foamFluidField::finishDeposit()
 {
-    if (!deposit_) return;
-    volScalarField& f = *deposit_;
+    if (deposit_) smoothInto(*deposit_, rawDeposit_);
+}
+
+double Foam::foamFluidField::deposit(long cell) const
+{
+    return deposit_ ? min((*deposit_)[cell], darcy_.maxSolidFraction() > 0 ? darcy_.maxSolidFraction() : 1.0) : 0.0;
+}
+
+void Foam::foamFluidField::clearDepositDrag()
+{
+    rawDrag_ = 0;
+}
+
+void Foam::foamFluidField::setDepositDrag(long cell, double value)
+{
+    rawDrag_[cell] = value;
+}
+
+void Foam::foamFluidField::finishDepositDrag()
+{
+    if (drag_) smoothInto(*drag_, rawDrag_);
+}
+
+void Foam::foamFluidField::smoothInto(volScalarField& f, const scalarField& rawValues) const
+{
     if (depositSmoothing_ <= 0)
     {
-        f.primitiveFieldRef() = rawDeposit_;
+        f.primitiveFieldRef() = rawValues;
         f.correctBoundaryConditions();
         return;
     }
     volScalarField::Internal raw
     (
-        IOobject("rawDeposit", mesh_.time().timeName(), mesh_), mesh_, dimensionedScalar(f.dimensions(), Zero)
+        IOobject("raw" + f.name(), mesh_.time().timeName(), mesh_), mesh_, dimensionedScalar(f.dimensions(), Zero)
     );
-    raw.field() = rawDeposit_;
+    raw.field() = rawValues;
     fvScalarMatrix smoothing
     (
         fvm::Sp(dimensionedScalar("one", dimless, 1.0), f)

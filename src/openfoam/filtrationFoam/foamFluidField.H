@@ -66,6 +66,10 @@ class foamFluidField : public Filtration::FluidField
     volScalarField* deposit_;
     scalar depositSmoothing_;     // smoothing length of the deposit field [m], 0: none
     scalarField rawDeposit_;      // the deposit cells as set, before smoothing
+    volScalarField* drag_;        // darcy particleDrag: the deposits' resistance, else null
+    scalarField rawDrag_;
+    //- f = raw, or with depositSmoothing l: (1 - l^2 laplacian) f = raw (volume conserving)
+    void smoothInto(volScalarField& f, const scalarField& raw) const;
 public:
     enum class interpolationType { cellPoint, cellGradient, cellQuadratic, streamFunction };
     static const Enum<interpolationType> interpolationNames;
@@ -140,6 +144,11 @@ public:
     //  conserving; a deposit resolved at the particle scale is spread over the cells around it,
     //  as cell-sized particles otherwise leave flow paths of empty cells through a dense layer)
     void finishDeposit() override;
+    double deposit(long cell) const override;
+    bool wantsDepositDrag() const override { return drag_ != nullptr; }
+    void clearDepositDrag() override;
+    void setDepositDrag(long cell, double value) override;
+    void finishDepositDrag() override;
     void finishMomentumSource() override;
 };
 
