@@ -126,3 +126,36 @@ def test_fibre_model_in_oil_same_on_two_ranks(tmp_path, check):
     for key in ("captured", "on_fibre", "agglomerated", "escaped_outlet"):
         check(f"fibre model: {key}, 2 ranks vs 1", one[key], two[key], 0)
     check_hard_case(two, check, "fibre model, 2 ranks")
+
+
+def loading_curve(res):
+    """(captured particles per unit depth [1/m], dp rise over the clean array [Pa]) against time,
+    on the pressure-drop series' times."""
+    depth = res["parameters"]["depth"]
+    t_dp, dp = np.array(res["pressure_drop_series"]).T
+    t_c, n_c = np.array([r[:2] for r in res["captured_series"]]).T
+    return np.interp(t_dp, t_c, n_c) / depth, dp - res["clean_pressure_drop_pa"]
+
+
+@pytest.mark.e2e
+@pytest.mark.long
+def test_3d_loading_curve_does_not_depend_on_the_depth(tmp_path, check):
+    """3D slabs (depth_cells -1: cells as deep as those at the fibre, periodic in z, no smearing)
+    8 and 16 d_p deep, capture on touch, the same cloud concentration (n_particles in proportion to
+    the depth): the pressure-drop rise at the same captured particles per unit depth (80 % of the
+    smaller final loading) within 5 % (issue 13). The 2D mesh (6 d_p, smeared) printed beside it.
+    About 45 min. Measured at 4 and 8 d_p: -53 % (agglomerates bridge a 4 d_p periodic depth and
+    seal it); 8 against 16 not yet run."""
+    runs = {}
+    for depth, n in ((8, 267), (16, 533)):
+        runs[depth] = run_case("fibreArray", tmp_path / f"d{depth}", "fibre_model=capture", "depth_cells=-1",
+                               f"depth_diameters={depth}", f"n_particles={n}")
+    flat = run_case("fibreArray", tmp_path / "2d", "fibre_model=capture")
+    curves = {k: loading_curve(r) for k, r in runs.items()}
+    target = 0.8 * min(c[0][-1] for c in curves.values())
+    rise = {k: float(np.interp(target, *c)) for k, c in curves.items()}
+    check("3D: dp rise at equal loading, 16 d_p deep against 8 [Pa]", rise[8], rise[16], 0.05, rel=True)
+    rise_2d = float(np.interp(target, *loading_curve(flat)))
+    d_p = flat["parameters"]["particle_diameter"]
+    print(f"  loading {target * d_p:.3g} captured per d_p of depth: dp rise 3D {rise[8]:.4g} / {rise[16]:.4g} Pa, "
+          f"2D (smeared over 6 d_p) {rise_2d:.4g} Pa")

@@ -14,6 +14,7 @@ Checks per bed:
 import pytest
 
 from conftest import run_case
+from filtration_tools import references
 
 
 def check_bed(res, check, label):
@@ -30,9 +31,9 @@ def check_bed(res, check, label):
 
 @pytest.mark.e2e
 @pytest.mark.validate
-@pytest.mark.parametrize("size_ratio", [0.5, 1.0, 2.0])
+@pytest.mark.parametrize("size_ratio", [0.25, 0.5, 1.0, 2.0])
 def test_random_bed_from_sub_cell_to_resolved_spheres(tmp_path, check, size_ratio):
-    """phi 0.2: d = h/2 (sub-cell), h (cell-sized: Kozeny-Carman without a kernel was -59 % in the
+    """phi 0.2: d = h/4 and h/2 (sub-cell), h (cell-sized: Kozeny-Carman without a kernel was -59 % in the
     depositLayer scene), 2h. Measured -0.17 %, -0.15 %, -0.04 % (kernel 1 d: -1.3, -1.7, -0.6 %;
     no kernel at d = h: -37 %; Kozeny-Carman at d = h: -27 %)."""
     res = run_case("sphereBed", tmp_path / "run", f"size_ratio={size_ratio}")
@@ -41,11 +42,26 @@ def test_random_bed_from_sub_cell_to_resolved_spheres(tmp_path, check, size_rati
 
 @pytest.mark.e2e
 @pytest.mark.validate
-@pytest.mark.parametrize("phi", [0.05, 0.35])
+@pytest.mark.parametrize("phi", [0.05, 0.1, 0.35])
 def test_random_bed_sparse_and_dense(tmp_path, check, phi):
-    """d = h: phi 0.05 (Kozeny-Carman gives 0.32 of the drag) and 0.35 (0.91)."""
+    """d = h: phi 0.05 (Kozeny-Carman gives 0.32 of the drag), 0.1 and 0.35 (0.91). Random
+    sequential addition jams near 0.38: phi 0.4-0.55 would need a packing algorithm."""
     res = run_case("sphereBed", tmp_path / "run", f"solid_fraction={phi}")
     check_bed(res, check, f"phi {phi}")
+
+
+@pytest.mark.e2e
+@pytest.mark.validate
+def test_dilute_bed_is_the_stokes_drag_sum(tmp_path, check):
+    """phi 0.01 (19 spheres in a cube of 10 d, d = h): the drag sum n 3 pi mu d U F with the dilute
+    correction F = 1 + (3/sqrt 2) phi^(1/2) (Brinkman; Childress 1972), an independent reference;
+    within 10 %, the size of Childress' next term (135/64) phi ln phi (-8 %)."""
+    res = run_case("sphereBed", tmp_path / "run", "solid_fraction=0.01", "box_size=10")
+    check_bed(res, check, "phi 0.01")
+    p, phi = res["parameters"], res["bed_solid_fraction"]
+    ref = references.sphere_bed_pressure_drop(references.dilute_random_array_drag(phi), phi, p["mu"], p["U"],
+                                              p["particle_diameter"], res["bed_length_m"])
+    check("phi 0.01: dp against the dilute drag sum [Pa]", ref, res["pressure_drop_pa"], 0.10, rel=True)
 
 
 def test_dense_random_beds_are_refused(tmp_path):

@@ -9,6 +9,9 @@ fluid velocity, are captured on touching a fibre or an immobilised particle (agg
 and their sphere-cell overlaps make the deposit field whose Darcy resistance (kozenyCarman or
 the paper's depot) the flow must push through: the pressure drop rises as the array plugs.
 Auxiliary points sample the flow over particles larger than the cells (coupling plan, auto).
+The mesh is 2D by default (one empty cell `depth_diameters` d_p deep: each deposit is smeared
+over the depth); `depth_cells` > 1 (or -1: as deep as the cells at the fibre) makes it a 3D slab,
+periodic in z like the DEM, so deposits fill only the cells they overlap.
 
 Two phases: filtrationFoam solves the clean flow to steady state, then runs on coupled, each
 fluid step one coupling interval with `flow_iterations` PIMPLE iterations (the flow follows
@@ -61,6 +64,9 @@ PARAMETERS = [
     positive("cloud_length", 6.0, "1", "length of the upstream cloud in fibre spacings s"),
     *DEPOSIT,
     Param("resolution", 8, "1", "cells along each quarter of a fibre and radially", lo=4),
+    positive("depth_diameters", 6.0, "1", "the slab's depth in particle diameters (periodic in z for the DEM)"),
+    Param("depth_cells", 0, "1", "cells across the depth: 0 or 1, a 2D mesh (one empty cell: deposits smeared over "
+          "the depth); > 0, a 3D mesh periodic in z (-1: cells as deep as the cells at the fibre)", lo=-1),
     positive("steps_per_radius", 10.0, "1", "fluid samples (coupling intervals) per fibre-radius transit a/U, "
              "at least (particle_cfl may ask for more)"),
     PARTICLE_CFL,
@@ -79,7 +85,6 @@ PARAMETERS = [
     positive("dt_viscous", 10.0, "1", "clean-flow solve: time step in viscous times s^2/nu"),
 ]
 
-DEPTH_IN_DIAMETERS = 6.0  # the 2D mesh's depth (periodic z in the DEM)
 CLEAR_LENGTH = 1.0        # downstream block and the gap before the cloud, in spacings
 
 
@@ -92,7 +97,8 @@ def derive(v):
     e.update(spacing=s, cell_size_at_fibre=d_c, particle_diameter=d_p, size_ratio=d_p / d_c)
     if 2 * a + 2 * d_p >= s:
         raise UsageError(f"particle_diameter {d_p:g} m: two particles do not pass between fibres {s:g} m apart")
-    e["depth"] = max(DEPTH_IN_DIAMETERS * d_p, 0.25 * v["fibre_diameter"])
+    e["depth"] = max(v["depth_diameters"] * d_p, 0.25 * v["fibre_diameter"])
+    e["depth_cells"] = max(1, round(e["depth"] / d_c)) if v["depth_cells"] == -1 else v["depth_cells"]
     e["upstream_length"] = (v["cloud_length"] + CLEAR_LENGTH) * s
     e["domain_length"] = e["upstream_length"] + v["n_fibres"] * s + CLEAR_LENGTH * s
     cloud_volume = v["cloud_length"] * s * s * e["depth"]
@@ -214,7 +220,7 @@ def execute(e, out_dir, launch):
                   "demStepsPerFluidStep": 1, **particle_physics.coupling_parameters(e)}
     case = prepare_case("fibreArray", out_dir, parameters)
     (case / "system" / "blockMeshDict").write_text(
-        array_block_mesh_dict(cell, e["n_fibres"], e["upstream_length"], CLEAR_LENGTH * s))
+        array_block_mesh_dict(cell, e["n_fibres"], e["upstream_length"], CLEAR_LENGTH * s, max(1, e["depth_cells"])))
     run_app(case, "blockMesh")
     run_solver(case, launch)                                               # phase 1: the clean array
     t0 = float(latest_time(case))

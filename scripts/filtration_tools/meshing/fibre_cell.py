@@ -53,8 +53,10 @@ class BlockMesh:
     """blockMeshDict pieces: vertices shared by position (so adjacent blocks join into one mesh),
     hex blocks, arc edges and patch faces, all extruded from z = 0 to z = depth."""
 
-    def __init__(self, depth):
-        self.depth, self.vertices, self.index = depth, [], {}
+    def __init__(self, depth, cells_z=1):
+        """cells_z 1: one cell deep, patch frontAndBack (empty: 2D); more: patches back (z = 0) and
+        front (z = depth), for a periodic 3D slab."""
+        self.depth, self.cells_z, self.vertices, self.index = depth, cells_z, [], {}
         self.blocks, self.arcs, self.patches = [], [], {}
 
     def vertex(self, x, y, top):
@@ -68,10 +70,10 @@ class BlockMesh:
         """quad: four (x, y) corners counter-clockwise seen from +z; cells (n along 0-1, n along 1-2)."""
         bottom = [self.vertex(x, y, False) for x, y in quad]
         top = [self.vertex(x, y, True) for x, y in quad]
-        self.blocks.append(f"    hex ({' '.join(map(str, bottom + top))}) ({cells[0]} {cells[1]} 1) "
+        self.blocks.append(f"    hex ({' '.join(map(str, bottom + top))}) ({cells[0]} {cells[1]} {self.cells_z}) "
                            f"simpleGrading ({grading[0]:.12g} {grading[1]:.12g} 1)")
-        self.face("frontAndBack", [bottom[0], bottom[3], bottom[2], bottom[1]])
-        self.face("frontAndBack", top)
+        self.face("frontAndBack" if self.cells_z == 1 else "back", [bottom[0], bottom[3], bottom[2], bottom[1]])
+        self.face("frontAndBack" if self.cells_z == 1 else "front", top)
 
     def arc(self, p, q, mid):
         for top in (False, True):
@@ -135,14 +137,15 @@ def block_mesh_dict(cell: FibreCell):
                       "bottom": "type symmetryPlane", "frontAndBack": "type empty"})
 
 
-def array_block_mesh_dict(cell: FibreCell, n_fibres, upstream, downstream):
+def array_block_mesh_dict(cell: FibreCell, n_fibres, upstream, downstream, cells_z=1):
     """A row of n_fibres fibre cells along the flow (x), fibre k at (k s, 0), between a clear
     upstream block of length `upstream` and a downstream block of length `downstream`.
     Patches: fibre (wall), inlet, outlet, top/bottom (cyclic: an infinite array across y),
-    frontAndBack (empty). The clear blocks' cells are as long as the cell side's arc spacing."""
+    frontAndBack (empty) or, with cells_z > 1 cells across the depth, back/front (cyclic: 3D,
+    periodic in z). The clear blocks' cells are as long as the cell side's arc spacing."""
     check_alpha(cell.alpha)
     s, h = cell.side, 0.5 * cell.side
-    mesh = BlockMesh(cell.depth)
+    mesh = BlockMesh(cell.depth, cells_z)
     for k in range(n_fibres):
         mesh.o_grid(cell, k * s, 0.0, "fibre", (None, "top", None, "bottom"))
     spacing = s / cell.cells_arc
@@ -157,4 +160,5 @@ def array_block_mesh_dict(cell: FibreCell, n_fibres, upstream, downstream):
                      f"spacing {s:.9g} m", {
                          "fibre": "type wall", "inlet": "type patch", "outlet": "type patch",
                          "top": "type cyclic; neighbourPatch bottom", "bottom": "type cyclic; neighbourPatch top",
-                         "frontAndBack": "type empty"})
+                         "frontAndBack": "type empty", "back": "type cyclic; neighbourPatch front",
+                         "front": "type cyclic; neighbourPatch back"})
