@@ -21,12 +21,12 @@ def run_launcher(*args, timeout=600):
                           text=True, timeout=timeout, cwd=REPO)
 
 
-def run_case(case, out, *sets, np=1):
+def run_case(case, out, *sets, np=1, timeout=600):
     """Run a scene; fail with the launcher's output if it fails; return results.json."""
     args = ["run", case, "--out", out, "--np", np]
     for s in sets:
         args += ["--set", s]
-    res = run_launcher(*args)
+    res = run_launcher(*args, timeout=timeout)
     assert res.returncode == 0, f"run failed:\n{res.stdout}\n{res.stderr}"
     return json.loads((Path(out) / "results.json").read_text())
 

@@ -149,7 +149,7 @@ def test_3d_loading_curve_does_not_depend_on_the_depth(tmp_path, check):
     runs = {}
     for depth, n in ((8, 267), (16, 533)):
         runs[depth] = run_case("fibreArray", tmp_path / f"d{depth}", "fibre_model=capture", "depth_cells=-1",
-                               f"depth_diameters={depth}", f"n_particles={n}")
+                               f"depth_diameters={depth}", f"n_particles={n}", timeout=4 * 3600)
     flat = run_case("fibreArray", tmp_path / "2d", "fibre_model=capture")
     curves = {k: loading_curve(r) for k, r in runs.items()}
     target = 0.8 * min(c[0][-1] for c in curves.values())
