@@ -144,8 +144,9 @@ def test_3d_loading_curve_does_not_depend_on_the_depth(tmp_path, check):
     8 and 16 d_p deep, capture on touch, the same cloud concentration (n_particles in proportion to
     the depth): the pressure-drop rise at the same captured particles per unit depth (80 % of the
     smaller final loading) within 5 % (issue 13). The 2D mesh (6 d_p, smeared) printed beside it.
-    About 45 min. Measured at 4 and 8 d_p: -53 % (agglomerates bridge a 4 d_p periodic depth and
-    seal it); 8 against 16 not yet run."""
+    About 40 min. Fails today: at 80 % of the smaller loading the rise is 1123 Pa (4 d_p deep), 523 Pa
+    (8) and 910 Pa (16), +74 % between 8 and 16: not monotonic in the depth, so one cloud's plugging
+    history (where agglomerates bridge the gaps) dominates; the 5 % needs an average over seeds."""
     runs = {}
     for depth, n in ((8, 267), (16, 533)):
         runs[depth] = run_case("fibreArray", tmp_path / f"d{depth}", "fibre_model=capture", "depth_cells=-1",
