@@ -8,7 +8,7 @@ For each Stokes number: (1) our singleFibre, flow=solved (phase 1 solves the squ
 phase 2 tracks the particles); (2) DPMFoam (the same Debian package) on a case built from our
 phase-1 case: its mesh, its converged U and p as the initial carrier, its body force g_p as the
 carrier's g (DPMFoam v1912 has no fvOptions; the parcels do not feel g), the same pseudo-
-transient relaxed PIMPLE (plain PISO diverges here, DESIGN 5), sphereDrag only, `coupled false`
+transient relaxed PIMPLE (plain PISO diverges here), sphereDrag only, `coupled false`
 with a tiny nParticle per parcel (the parcels' volume fraction would otherwise still act on the
 carrier); the same release positions and start velocities through injectedParticleInjection;
 `stick` on the fibre, rebound (e 1) on the symmetry planes, a particleCollector just inside the

@@ -11,7 +11,7 @@ from filtration_tools import references as ref
 @pytest.mark.parametrize("alpha, R, published", [(0.05, 0.1, 0.01115), (0.05, 0.2, 0.04194),
                                                   (0.1, 0.1, 0.01681), (0.1, 0.2, 0.06299)])
 def test_kuwabara_interception(check, alpha, R, published):
-    """E_R = [2(1+R)ln(1+R) - (1-a)(1+R) + (1-a/2)/(1+R) - (a/2)(1+R)^3]/(2 Ku) (DESIGN 5 values)."""
+    """E_R = [2(1+R)ln(1+R) - (1-a)(1+R) + (1-a/2)/(1+R) - (a/2)(1+R)^3]/(2 Ku)."""
     closed_form = (2 * (1 + R) * math.log(1 + R) - (1 - alpha) * (1 + R) + (1 - alpha / 2) / (1 + R)
                    - alpha / 2 * (1 + R) ** 3) / (2 * ref.kuwabara_factor(alpha))
     check(f"E_R closed form alpha={alpha} R={R}", closed_form, ref.interception_efficiency(alpha, R), 1e-14,

@@ -5,7 +5,7 @@
      - drag uses the AP-averaged fluid velocity,
      - pressure force F_p = -A_hp sum_i p_i n_i with A_hp = 4 pi r^2 / M, which tends to
        -integral(grad p dV) = -V grad p for a linear pressure field.
-   (The paper's Eq. 21 prints 4/3 pi r^2/M and calls r the diameter: both are typos, DESIGN 1.)
+   (The paper's Eq. 21 prints 4/3 pi r^2/M and calls r the diameter: both are typos: the sphere of radius r has area 4 pi r^2.)
 */
 #ifndef FILTRATION_AUXILIARY_POINTS_H
 #define FILTRATION_AUXILIARY_POINTS_H

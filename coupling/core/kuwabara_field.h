@@ -1,7 +1,7 @@
 /* KuwabaraField: the analytic Kuwabara cell flow around one fibre (axis z through (xc, yc),
    radius a, solid fraction alpha, face velocity U along x), as a FluidField for the coupling core.
 
-   Stream function (DESIGN 5, r in fibre radii):
+   Stream function (r in fibre radii):
      psi/(U a) = sin(theta) f(r),  f(r) = [(1 - alpha/2)/(2r) - (1 - alpha) r/2 - alpha r^3/4 + r ln r] / Ku,
      u_r = U cos(theta) f(r)/r,  u_theta = -U sin(theta) f'(r),  Ku = -ln(alpha)/2 - 3/4 + alpha - alpha^2/4,
    with f(1) = f'(1) = 0 (no slip) and f(b) = b on the cell boundary r = b = alpha^-1/2.

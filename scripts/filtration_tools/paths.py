@@ -4,7 +4,7 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[2]
 BUILD = REPO / "build"
 CMAKE_BUILD = BUILD / "cmake"
-FOAM_SRC = BUILD / "deps" / "openfoam-src"     # Debian source package, prepared (DESIGN 3.1)
+FOAM_SRC = BUILD / "deps" / "openfoam-src"     # Debian source package, prepared
 FOAM_USER = BUILD / "openfoam"                 # FOAM_USER_APPBIN/LIBBIN for our applications
 VENV = REPO / ".venv"
 DECKS = REPO / "liggghts_input"

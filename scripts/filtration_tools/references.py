@@ -1,4 +1,4 @@
-"""Analytic references: the one place shared by tests, validation and reports (DESIGN 5)."""
+"""Analytic references: the one place shared by tests, validation and reports."""
 import math
 
 
@@ -66,7 +66,7 @@ def quadratic_through(points, x):
     return value, second
 
 
-# --- clean flows (DESIGN 5) -------------------------------------------------------------------
+# --- clean flows -------------------------------------------------------------------
 
 def poiseuille_slot(mu, mean_velocity, length, gap):
     """Plane Poiseuille flow between walls a gap apart: (pressure drop [Pa], centreline velocity).
@@ -172,7 +172,7 @@ def square_array_pressure_drop(alpha, mu, face_velocity, depth, fibre_diameter):
     return 16.0 * alpha * mu * face_velocity * depth / (sangani_acrivos_square_factor(alpha) * fibre_diameter**2)
 
 
-# --- single-fibre capture in the Kuwabara cell (DESIGN 5) --------------------------------------
+# --- single-fibre capture in the Kuwabara cell --------------------------------------
 # Lengths in fibre radii a, velocities in the face velocity U, times in a/U. The cell radius is
 # b = alpha^-1/2; the flow is along +x, theta measured from +x (upstream is theta = pi).
 
@@ -295,7 +295,7 @@ def critical_stokes_number(alpha, tol=1e-4):
 
 def stechkina_impaction(alpha, R, stk):
     """Stechkina-Kirsch-Fuchs impaction correlation E_I = Stk J/(2 Ku^2), for information only
-    (DESIGN 5: exact Kuwabara trajectories give far smaller gains at Stk <= 0.3)."""
+    (exact Kuwabara trajectories give far smaller gains at Stk <= 0.3)."""
     J = (29.6 - 28.0 * alpha**0.62) * R * R - 27.5 * R**2.8
     return stk * J / (2.0 * kuwabara_factor(alpha) ** 2)
 

@@ -3,7 +3,7 @@
   efficiency_vs_stk.png  singleFibre sweeps over Stk: measured efficiency (two standard errors)
                          per flow, R and alpha, with the references of references.py: exact
                          interception, the trajectory reference in the Kuwabara cell, the
-                         Stechkina-Kirsch-Fuchs correlation (for information only, DESIGN 5) and
+                         Stechkina-Kirsch-Fuchs correlation (for information only) and
                          the critical Stokes number of point particles marked;
   pressure_drop.png      pressure drop against time of every run that has a series.
   plugging.png           a plugging run: pressure drop, captured particles and efficiency against time.

@@ -64,7 +64,7 @@ def ensure_apt():
 
 
 def debian_deb_src_entry():
-    """A deb-src list for the machine's own Debian mirror and suite (DESIGN 3.1)."""
+    """A deb-src list for the machine's own Debian mirror and suite."""
     uri, suite = "http://deb.debian.org/debian", "bookworm"
     src = Path("/etc/apt/sources.list.d/debian.sources")
     if src.exists():
@@ -78,7 +78,7 @@ def debian_deb_src_entry():
 
 
 def foam_env():
-    """Build-time OpenFOAM environment as in Debian's own build (DESIGN 3.1, 3.8)."""
+    """Build-time OpenFOAM environment as in Debian's own build (its debian/rules)."""
     wm = FOAM_SRC
     env = dict(os.environ)
     env.update(

@@ -1,4 +1,4 @@
-# LIGGGHTS contact plugin, built against the packaged libliggghts (DESIGN 3.2).
+# LIGGGHTS contact plugin, built against the packaged libliggghts; the models register at load time, LIGGGHTS is not rebuilt.
 find_library(LIGGGHTS_LIB NAMES liggghts REQUIRED)
 set(LIGGGHTS_SYSTEM_INCLUDE /usr/include/liggghts CACHE PATH "Installed LIGGGHTS headers")
 if(NOT EXISTS ${LIGGGHTS_SYSTEM_INCLUDE}/contact_models.h)

@@ -1,4 +1,4 @@
-/* Load-time registration of the plugin's contact models and fixes (DESIGN 3.2).
+/* Load-time registration of the plugin's contact models and fixes.
 
    Contact models: LIGGGHTS selects a compiled template instance per (normal, tangential,
    cohesion, rolling, surface) combination by hash code; each combination that uses one of our

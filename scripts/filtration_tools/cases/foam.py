@@ -13,7 +13,7 @@ from ..paths import CASES, FOAM_USER
 from ..progress import foam_time_progress, run_streamed
 from .base import RunFailed
 
-# run-time environment of the packaged OpenFOAM (DESIGN 3.7)
+# run-time environment of the packaged OpenFOAM
 FOAM_RUN_ENV = {"WM_PROJECT_DIR": "/usr/share/openfoam", "FOAM_ETC": "/usr/share/openfoam/etc"}
 SOLVER = FOAM_USER / "bin" / "filtrationFoam"
 

@@ -11,7 +11,7 @@ through the same coupling layer (coupling/coupler), chosen by `flow`:
             filtration-dem): released on the cell boundary r = b upstream, where the flux is
             uniform in y; leaving r > b is escaping.
 
-Single-fibre efficiency (DESIGN 5): captured over the number that would cross the fibre's
+Single-fibre efficiency: captured over the number that would cross the fibre's
 projected width d_f without the fibre, for a concentration uniform far upstream:
     E = (captured / released) * (flux through the release band) / (U d_f).
 Releases are stratified by default (the k-th particle at flux quantile (k + 1/2)/n of the band),

@@ -24,7 +24,7 @@ from .. import references
 from ..params import Param, UsageError, positive
 from .base import Case
 from .flow_common import FLUID, SOLVER, solver_parameters
-from .foam import latest_time, prepare_case, read_internal_field, read_pressure_drop, run_solver, run_app
+from .foam import prepare_case, read_internal_field, read_pressure_drop, run_app, run_solver
 
 RSA_LIMIT = 0.35
 PARAMETERS = [

@@ -120,7 +120,7 @@ Foam::couplingHook::couplingHook
     MPI_Initialized(&ready);
     if (!ready)
     {
-        MPI_Init(nullptr, nullptr);        // serial OpenFOAM does not initialise MPI (DESIGN 3.6)
+        MPI_Init(nullptr, nullptr);        // serial OpenFOAM does not initialise MPI
         initialisedMpi_ = true;
     }
     // restart: the DEM state written with the fluid's start time (write()), if there is one; the
