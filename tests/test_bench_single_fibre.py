@@ -4,8 +4,9 @@ inertia together), reference the trajectory integration in the Kuwabara cell.
 
   flow=kuwabara: DEM steps per fibre-radius time (steps_per_radius), DEM steps per coupling
                  (coupling_interval) and particle count, each varied from the default alone;
-  flow=solved:   mesh resolution 8/16/32 (its error against the finest, the square cell's own
-                 converged value; the square cell differs from the Kuwabara cell by geometry).
+  flow=solved:   mesh resolution 8/16/32 and steps_per_radius 200, against the exact square
+                 array (references.SquareArrayFlow: trajectories in the scene's own set-up), and
+                 interception (Stk 0) at the defaults against its exact psi(a + r_p).
 """
 import pytest
 
@@ -25,13 +26,19 @@ def test_single_fibre_speed_against_error(tmp_path):
     for k, (label, sets) in enumerate(variants):
         res = run_case("singleFibre", tmp_path / f"k{k}", "flow=kuwabara", *SCENE, *sets)
         rows.append(("kuwabara", label, res["efficiency"], res["efficiency_stderr"], E_ref, res["wall_time_s"]))
-    solved = []
-    for resolution in (8, 16, 32):
-        res = run_case("singleFibre", tmp_path / f"s{resolution}", "flow=solved", *SCENE, f"resolution={resolution}")
-        solved.append((f"resolution={resolution}", res["efficiency"], res["efficiency_stderr"], res["wall_time_s"]))
-    finest = solved[-1][1]
-    rows += [("solved", label, E, d, finest, t) for label, E, d, t in solved]
-    print(f"\nreference: trajectory E(alpha 0.1, R 0.1, Stk 0.5) = {E_ref:.5f}; solved rows against resolution 32")
+    exact = references.SquareArrayFlow(0.1)
+    E_square = exact.inertial_efficiency(0.1, 0.5)
+    solved = [(f"resolution={r}", [f"resolution={r}"]) for r in (8, 16, 32)]
+    solved += [("steps_per_radius=200", ["steps_per_radius=200"])]
+    for k, (label, sets) in enumerate(solved):
+        res = run_case("singleFibre", tmp_path / f"s{k}", "flow=solved", *SCENE, *sets)
+        rows.append(("solved", label, res["efficiency"], res["efficiency_stderr"], E_square, res["wall_time_s"]))
+    res = run_case("singleFibre", tmp_path / "s_interception", "flow=solved", "alpha=0.1", "R=0.1", "Stk=0",
+                   "n_particles=4000")
+    rows.append(("solved", "Stk 0, 4000 particles", res["efficiency"], res["efficiency_stderr"], exact.interception(0.1),
+                 res["wall_time_s"]))
+    print(f"\nreference: Kuwabara trajectories E(alpha 0.1, R 0.1, Stk 0.5) = {E_ref:.5f}; solved rows against the "
+          f"exact square array, {E_square:.5f} (Stk 0: {exact.interception(0.1):.5f})")
     print(f"{'flow':9s} {'setting':24s} {'E':>9s} {'stderr':>9s} {'error':>8s} {'wall [s]':>9s} {'speed':>6s}")
     base = {flow: t for flow, label, _, _, _, t in rows if label in ("default", "resolution=16")}
     for flow, label, E, d, ref, t in rows:

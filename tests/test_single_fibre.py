@@ -24,8 +24,8 @@ def square_array(alpha):
 
 
 def band_for(expected, R):
-    """Release half-width, in (a + r_p), of 3x the expected capture offset E a (at least 0.1)."""
-    return min(1.25, max(0.1, 3 * expected / (1 + R)))  # the scene's own auto band, for any Stk
+    """Release half-width, in (a + r_p), of 3x the expected capture offset E a (at least 0.02)."""
+    return min(1.25, max(0.02, 3 * expected / (1 + R)))  # the scene's own auto band, for any Stk
 
 
 def run_single_fibre(tmp_path, flow, alpha, R, stk, expected, n=4000):
@@ -52,25 +52,50 @@ def test_interception_in_kuwabara_flow(tmp_path, check, alpha, R):
 @pytest.mark.parametrize("alpha,R", INTERCEPTION)
 def test_interception_in_solved_square_cell(tmp_path, check, alpha, R):
     """Against the exact creeping flow through the square array (references.SquareArrayFlow,
-    checked against Sangani & Acrivos in test_references.py): the issue's target is 1 % at the
-    default settings. Today the solved path misses it (alpha 0.05, R 0.1: +8.2 % at resolution
-    16, +5.2 % at 32), so that check is an expected failure with the number printed; closing it is
-    issue 14 (the mesh and the interpolation near the fibre). Beside it a regression-grade check:
-    the tracking against the solved field's own interception psi(a + r_p)/(U a) at the fibre's side
-    (square_cell_interception), 6 % (the discrete field's limiting streamline need not come closest
-    at x = 0; the tracking is converged in dt: +5.1 %, +6.1 %, +5.1 % at 50/100/200 steps per a/U
-    at alpha 0.05, R 0.05). The square array intercepts 5-6 % (alpha 0.05) and 11-12 % (0.1) more
-    than the Kuwabara cell."""
+    checked against Sangani & Acrivos in test_references.py), the issue's 1 % at the default
+    settings, plus the release quantisation (one particle at each edge of the captured band).
+    Beside it the tracking against the solved field's own interception psi(a + r_p)/(U a) on the
+    mesh line x = 0 (square_cell_interception, a 1D cubic through the summed face fluxes, not the
+    tracking's 2D interpolant): 0.5 % (the two reconstructions differ at fourth order in the cell
+    size) plus the quantisation; it separates the tracking from the flow solution."""
     exact = square_array(alpha).interception(R)
     res = run_single_fibre(tmp_path, "solved", alpha, R, 0.0, 1.2 * exact)
+    quantisation = 2.0 / max(res["captured"], 1)
     own = res["square_cell_interception"]
-    check(f"E, solved, alpha {alpha}, R {R}: tracking vs the field's psi (regression)", own, res["efficiency"], 0.06,
-          rel=True)
+    check(f"E, solved, alpha {alpha}, R {R}: tracking vs the field's psi", own, res["efficiency"],
+          (0.005 + quantisation) * own)
+    check(f"E, solved, alpha {alpha}, R {R} vs the exact square array", exact, res["efficiency"],
+          (0.01 + quantisation) * exact)
+    check_conservation(check, res)
+
+
+SOLVED_INERTIAL = [(R, stk) for R in (0.01, 0.1) for stk in (0.5, 1.0, 2.0)]
+
+
+@pytest.mark.e2e
+@pytest.mark.validate
+@pytest.mark.parametrize("R,stk", SOLVED_INERTIAL)
+def test_inertial_capture_in_solved_square_cell(tmp_path, check, R, stk):
+    """alpha 0.1, defaults, against the exact square array's trajectories
+    (SquareArrayFlow.inertial_efficiency: release on the upstream face by flux with the fluid
+    velocity, the exact drag update): the issue's 3 % plus the release quantisation. Stk 1 meets
+    it; Stk 2 is -5 % and Stk 0.5 +4 % (R 0.1) and +7 % (R 0.01, where E is 6e-4), so those are
+    expected failures printing the number: at Stk 2 the DEM's time integration converges at first
+    order (E 0.3588 / 0.3649 / 0.3680 / 0.3693 at 50 / 100 / 200 / 400 steps per a/U against the
+    exact 0.3790), closing them is issue 14. Beside it a check that cannot be waived: within 10 %
+    (twice the largest miss measured), so a regression shows."""
+    alpha = 0.1
+    exact = square_array(alpha).inertial_efficiency(R, stk)
+    res = run_single_fibre(tmp_path, "solved", alpha, R, stk, 1.2 * exact)
+    quantisation = 2.0 / max(res["captured"], 1)
+    check(f"E, solved, alpha {alpha}, R {R}, Stk {stk} vs the exact square array, 10 %", exact, res["efficiency"],
+          (0.10 + quantisation) * exact)
     check_conservation(check, res)
     error = res["efficiency"] / exact - 1
-    print(f"  solved E {res['efficiency']:.6f} against the exact square array {exact:.6f}: {error:+.2%} (target 1 %)")
-    if abs(error) > 0.01:
-        pytest.xfail(f"solved interception {error:+.2%} from the exact square array, target 1 % (issue 14)")
+    print(f"  solved E {res['efficiency']:.6f} against the exact square array {exact:.6f}: {error:+.2%} "
+          f"(target 3 % + quantisation {quantisation:.2%})")
+    if abs(error) > 0.03 + quantisation:
+        pytest.xfail(f"solved inertial capture {error:+.2%} from the exact square array, target 3 % (issue 14)")
 
 
 @pytest.mark.e2e

@@ -21,7 +21,7 @@ no particle outside a + r_p of the axis can reach the fibre in this creeping flo
 drifts across streamlines by inertia; the run fails if one of the outermost released particles
 is captured (band too narrow).
 """
-import bisect
+import dataclasses
 import json
 import math
 import random
@@ -51,11 +51,14 @@ PARAMETERS = [
     Param("n_particles", 2000, "1", "particles released", lo=1),
     Param("release", "stratified", "", "release positions", choices=("stratified", "random")),
     Param("release_halfwidth", 0.0, "1", "release band half-width in (a + r_p), at most the cell; 0: auto "
-          "(1.25 with inertia, Stk >= 0.05; else 3 E_R/(1 + R), at least 0.1)", lo=0.0),
+          "(1.25 with inertia, Stk >= 0.05; else 3 E_R/(1 + R), at least 0.02)", lo=0.0),
     Param("seed", 1, "1", "random release (and z positions)", lo=0),
     Param("resolution", 16, "1", "flow=solved: cells along each quarter of the fibre and radially", lo=4),
     positive("wall_cell", 0.5, "1", "flow=solved: radial size of the cells on the fibre in particle radii "
-             "(at most the arc spacing): the capture distance r_p is resolved"),
+             "(at most the arc spacing and wall_cell_max): the capture distance r_p is resolved"),
+    positive("wall_cell_max", 0.02, "1", "flow=solved: the cells on the fibre at most this many fibre radii"),
+    Param("radial_expansion", 1.15, "1", "flow=solved: growth of the radial cells per cell at most (more "
+          "radial cells than resolution where needed)", lo=1.0, lo_open=True),
     positive("steps_per_radius", 50.0, "1", "DEM steps per fibre-radius transit time a/U (more when a step "
              "would move a particle over half its radius)"),
     Param("coupling_interval", 0, "1", "DEM steps per coupling (fluid sample) interval; 0: auto (the DEM "
@@ -103,7 +106,7 @@ def derive(v):
         # inertia-free capture stays near the limiting streamline of interception: a band of 3x
         # its offset (the run fails if the band's edge particles are caught)
         E_R = references.interception_efficiency(v["alpha"], e["R"])
-        halfwidth = 1.25 if e["Stk"] >= 0.05 else min(1.25, max(0.1, 3 * 1.3 * E_R / (1 + e["R"])))
+        halfwidth = 1.25 if e["Stk"] >= 0.05 else min(1.25, max(0.02, 3 * 1.3 * E_R / (1 + e["R"])))
     e["release_halfwidth"] = halfwidth
     e["release_band"] = min(span, halfwidth * (a + r_p))
     if e["reynolds_number"] > 0.1:
@@ -131,37 +134,63 @@ def kuwabara_release(e):
     return points, 2 * w * e["U"]
 
 
+def natural_cubic_spline(x, f):
+    """The C2 cubic through (x_k, f_k) with f'' = 0 at both ends (numpy arrays, x increasing)."""
+    import numpy as np
+    n, h = len(x), np.diff(x)
+    A, b = np.zeros((n, n)), np.zeros(n)
+    A[0, 0] = A[-1, -1] = 1.0
+    for i in range(1, n - 1):
+        A[i, i - 1:i + 2] = h[i - 1], 2 * (h[i - 1] + h[i]), h[i]
+        b[i] = 6 * ((f[i + 1] - f[i]) / h[i] - (f[i] - f[i - 1]) / h[i - 1])
+    M = np.linalg.solve(A, b)
+
+    def value(t):
+        k = np.clip(np.searchsorted(x, t) - 1, 0, n - 2)
+        hk, u = h[k], (t - x[k]) / h[k]
+        return (1 - u) * f[k] + u * f[k + 1] + hk * hk / 6 * (((1 - u) ** 3 - (1 - u)) * M[k] + (u**3 - u) * M[k + 1])
+    return value
+
+
 def solved_release(case, e):
-    """On the upstream (left) cell face, weighted by the solved face fluxes within the band."""
+    """On the upstream (left) cell face, weighted by the solved face fluxes within the band: the
+    flux below y is psi(y), the cubic spline through the sums of the face fluxes at the face's
+    points with psi'' = du/dy = 0 at the symmetry planes y = +-s/2. Not piecewise linear (uniform
+    in each face): the tracking's stream function is cubic along the face too (streamFunction2D),
+    and the two differ by up to 2e-3 U a at resolution 16 (3 % of E at alpha 0.1, R 0.2); the
+    spline is within 4e-5 U a of it."""
+    import numpy as np
     s, w = e["cell_side"], e["release_band"]
     fluxes = read_patch_field(case, "phi", "left")
-    spans = [(min(p[1] for p in f), max(p[1] for p in f)) for f in read_patch_faces(case, "left")]
+    spans = sorted((min(p[1] for p in f), max(p[1] for p in f), abs(phi))
+                   for f, phi in zip(read_patch_faces(case, "left"), fluxes))
     depth = e["fibre_diameter"] / 4
-    lines = []                                   # (y_lo, y_hi, flux per unit depth) within the band
-    for (lo, hi), phi in sorted(zip(spans, fluxes)):
-        a, b = max(lo, -w), min(hi, w)
-        if b > a:
-            lines.append((a, b, abs(phi) / depth * (b - a) / (hi - lo)))
-    total = sum(f for _, _, f in lines)
-    cumulative = [0.0]
-    for _, _, f in lines:
-        cumulative.append(cumulative[-1] + f / total)
+    y = np.array([spans[0][0]] + [hi for _, hi, _ in spans])
+    psi = np.concatenate([[0.0], np.cumsum([flux / depth for _, _, flux in spans])])
+    spline = natural_cubic_spline(y, psi)
+    lo, hi = float(spline(-w)), float(spline(w))
 
-    def cdf_inverse(q):
-        k = min(bisect.bisect_right(cumulative, q) - 1, len(lines) - 1)
-        lo, hi, f = lines[k]
-        return lo + (hi - lo) * (q - cumulative[k]) / (cumulative[k + 1] - cumulative[k])
+    def cdf_inverse(q):                     # psi increases with y (the face flux is one-signed)
+        target, a, b = lo + q * (hi - lo), -w, w
+        for _ in range(60):
+            mid = 0.5 * (a + b)
+            a, b = (mid, b) if spline(mid) < target else (a, mid)
+        return 0.5 * (a + b)
 
     x0 = -0.5 * s * (1 - 1e-6)
-    return [(x0, y) for y in release_offsets(e, cdf_inverse)], total
+    return [(x0, y) for y in release_offsets(e, cdf_inverse)], hi - lo
 
 
 def square_cell_interception(case, e):
     """Interception of the solved square cell itself: E = [psi(a + r_p) - psi(a)]/(U a) on the
-    radial mesh line x = 0 above the fibre, psi the stream function of the face fluxes with the
-    shapes the tracking uses (streamFunction2D.H: linear along cell edges, quadratic in the cell
-    on the wall). Creeping flow is fore-aft symmetric, so the limiting streamline comes closest
-    there. None when no mesh line runs along x = 0 (odd resolution)."""
+    radial mesh line x = 0 above the fibre, psi the sum of the face fluxes across it, between its
+    points by a cubic in the wall distance d: through psi = 0 and dpsi/dd = 0 at the wall (no slip)
+    and the first two points while a + r_p lies within them, else through the four points around
+    it (third order, as the tracking's cell interpolant; an independent 1D reconstruction of the
+    same field, so tracking against it measures the tracking and its 2D interpolation, and it
+    against the exact array measures the flow solution). Creeping flow is fore-aft symmetric, so
+    the limiting streamline comes closest at x = 0. None when no mesh line runs along x = 0 (odd
+    resolution)."""
     s, depth = e["cell_side"], e["fibre_diameter"] / 4
     a, y_touch = 0.5 * e["fibre_diameter"], 0.5 * (e["fibre_diameter"] + e["particle_diameter"])
     fluxes = read_internal_field(case, "phi")
@@ -174,13 +203,22 @@ def square_cell_interception(case, e):
     edges.sort()
     if not edges or abs(edges[0][0] - a) > 1e-6 * a:
         return None
-    psi = 0.0
-    for k, (lo, hi, flux) in enumerate(edges):
-        if y_touch <= hi:
-            t = (y_touch - lo) / (hi - lo)
-            return (psi + flux * (t * t if k == 0 else t)) / (e["U"] * a)
-        psi += flux
-    return None
+    d, psi = [0.0], [0.0]                                 # wall distance and psi at the line's points
+    for lo, hi, flux in edges:
+        d.append(hi - a)
+        psi.append(psi[-1] + flux)
+    x = y_touch - a
+    if x > d[-1]:
+        return None
+    k = next(i for i in range(1, len(d)) if d[i] >= x)
+    if k <= 2:                                            # psi = c2 d^2 + c3 d^3 through d[1], d[2]
+        (d1, p1), (d2, p2) = (d[1], psi[1]), (d[2], psi[2])
+        c3 = (p2 / d2**2 - p1 / d1**2) / (d2 - d1)
+        value = (p1 / d1**2 - c3 * d1) * x * x + c3 * x**3
+    else:                                                 # Lagrange through the four points around x
+        idx = range(max(1, min(k - 2, len(d) - 4)), max(1, min(k - 2, len(d) - 4)) + 4)
+        value = sum(psi[i] * math.prod((x - d[j]) / (d[i] - d[j]) for j in idx if j != i) for i in idx)
+    return value / (e["U"] * a)
 
 
 def write_deck(path, e, points, box, boundary):
@@ -221,9 +259,14 @@ def run_kuwabara(e, out_dir, launch):
 
 
 def mesh(e):
-    arc = 0.5 * e["fibre_diameter"] * 0.5 * math.pi / e["resolution"]
-    return FibreCell(e["alpha"], e["fibre_diameter"], e["resolution"], e["resolution"],
-                     depth=e["fibre_diameter"] / 4, wall_cell=min(arc, e["wall_cell"] * 0.5 * e["particle_diameter"]))
+    """The O-grid: `resolution` cells per quarter arc, the wall cell wall_cell r_p (at most the
+    arc spacing and wall_cell_max a), radially as many cells as keep the growth per cell at most
+    radial_expansion (at least `resolution`)."""
+    a = 0.5 * e["fibre_diameter"]
+    wall = min(a * 0.5 * math.pi / e["resolution"], e["wall_cell"] * 0.5 * e["particle_diameter"], e["wall_cell_max"] * a)
+    cell = FibreCell(e["alpha"], e["fibre_diameter"], e["resolution"], e["resolution"], depth=e["fibre_diameter"] / 4,
+                     wall_cell=wall)
+    return dataclasses.replace(cell, cells_radial=cell.radial_cells_for(e["radial_expansion"]))
 
 
 def run_solved(e, out_dir, launch):

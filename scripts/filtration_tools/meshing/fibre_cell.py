@@ -28,12 +28,29 @@ class FibreCell:
     def side(self):
         return self.fibre_diameter * math.sqrt(math.pi / (4.0 * self.alpha))
 
+    def radial_length(self):
+        """Mean radial extent of a block (fibre to cell side, between the side's middle and corner)."""
+        a, h = self.radius, 0.5 * self.side
+        return 0.5 * (h - a + h * math.sqrt(2.0) - a)
+
+    def wall_target(self):
+        return self.wall_cell or self.radius * (0.5 * math.pi) / self.cells_arc
+
+    def radial_cells_for(self, max_ratio):
+        """The fewest radial cells (at least cells_radial) whose geometric grading from the wall
+        cell grows by at most max_ratio per cell: the cells off the wall stay resolved when the
+        wall cell is thin."""
+        first, length = self.wall_target(), self.radial_length()
+        if first * self.cells_radial >= length:
+            return self.cells_radial
+        # first (r^n - 1)/(r - 1) = length at r = max_ratio
+        n = math.ceil(math.log(1.0 + length * (max_ratio - 1.0) / first) / math.log(max_ratio))
+        return max(self.cells_radial, n)
+
     def radial_grading(self):
         """Last-to-first radial cell ratio making the first cell wall_cell long (default: as long
         as the arc spacing)."""
-        a, h = self.radius, 0.5 * self.side
-        length = 0.5 * (h - a + h * math.sqrt(2.0) - a)        # mean radial extent of a block
-        target = self.wall_cell or a * (0.5 * math.pi) / self.cells_arc
+        length, target = self.radial_length(), self.wall_target()
         n = self.cells_radial
         if n == 1 or length / n <= target:
             return 1.0

@@ -1,6 +1,7 @@
 #include "streamFunction2D.H"
 #include "wallPolyPatch.H"
 #include "emptyPolyPatch.H"
+#include "syncTools.H"
 
 Foam::streamFunction2D::streamFunction2D(const volVectorField& U)
 :
@@ -9,7 +10,6 @@ Foam::streamFunction2D::streamFunction2D(const volVectorField& U)
     depth_(mesh_.bounds().span().z()),
     planePoint_(mesh_.nPoints(), -1),
     quad_(mesh_.nCells()),
-    onWall_(mesh_.nCells(), false),
     valid_(mesh_.nCells(), false)
 {
     if (mesh_.nGeometricD() != 2 || mesh_.geometricD().z() != -1)
@@ -28,55 +28,73 @@ Foam::streamFunction2D::streamFunction2D(const volVectorField& U)
     }
     planePoints_.transfer(plane);
     psi_.setSize(planePoints_.size(), 0);
+    noSlipPoint_.setSize(planePoints_.size(), false);
     orderCells(U);
+    findNeighbours();
 }
 
 void Foam::streamFunction2D::orderCells(const volVectorField& U)
 {
-    // resting no-slip wall faces
-    boolList wallFace(mesh_.nFaces(), false);
-    for (const polyPatch& patch : mesh_.boundaryMesh())
-    {
-        if (isA<wallPolyPatch>(patch) && gMax(mag(U.boundaryField()[patch.index()])) <= VSMALL)
-        {
-            forAll(patch, i) wallFace[patch.start() + i] = true;
-        }
-    }
     const faceList& faces = mesh_.faces();
     forAll(quad_, c)
     {
-        const labelList& cellFaces = mesh_.cells()[c];
         // the cell's face in the z0 plane: its points in cyclic order
-        labelList ring;
-        for (const label f : cellFaces)
+        for (const label f : mesh_.cells()[c])
         {
             bool inPlane = true;
             for (const label p : faces[f]) inPlane = inPlane && planePoint_[p] >= 0;
-            if (inPlane)
+            if (!inPlane) continue;
+            if (faces[f].size() == 4)
             {
-                ring = faces[f];
-                break;
+                for (label k = 0; k < 4; ++k) quad_[c][k] = planePoint_[faces[f][k]];
+                valid_[c] = true;
             }
+            break;
         }
-        if (ring.size() != 4) continue;
-        label first = 0;
-        for (const label f : cellFaces)
+    }
+    // points on resting no-slip walls: the velocity, so grad psi, is zero there
+    for (const polyPatch& patch : mesh_.boundaryMesh())
+    {
+        if (!isA<wallPolyPatch>(patch) || gMax(mag(U.boundaryField()[patch.index()])) > VSMALL) continue;
+        for (const label p : patch.meshPoints())
         {
-            if (!wallFace[f]) continue;
-            labelList edge;
-            for (const label p : faces[f]) if (planePoint_[p] >= 0) edge.append(p);
-            for (label k = 0; k < 4 && edge.size() == 2; ++k)
-            {
-                const label a = ring[k], b = ring[(k + 1)%4];
-                if ((a == edge[0] && b == edge[1]) || (a == edge[1] && b == edge[0]))
-                {
-                    first = k;
-                    onWall_[c] = true;
-                }
-            }
+            if (planePoint_[p] >= 0) noSlipPoint_[planePoint_[p]] = true;
         }
-        for (label k = 0; k < 4; ++k) quad_[c][k] = planePoint_[ring[(first + k)%4]];
-        valid_[c] = true;
+    }
+}
+
+void Foam::streamFunction2D::findNeighbours()
+{
+    // plane point -> the valid cells around it
+    labelListList pointCells(planePoints_.size());
+    {
+        List<DynamicList<label>> around(planePoints_.size());
+        forAll(quad_, c)
+        {
+            if (valid_[c]) for (const label p : quad_[c]) around[p].append(c);
+        }
+        forAll(around, p) pointCells[p].transfer(around[p]);
+    }
+    neighbours_.setSize(planePoints_.size());
+    forAll(neighbours_, p)
+    {
+        // two rings (24 points inside a quad mesh: a cubic fit); on an open edge of the mesh
+        // (a symmetry or periodic side, a processor cut: fewer than 8 around) three, since a
+        // one-sided cubic across it needs four rows; on a no-slip wall two (g = 0 is known)
+        labelHashSet ring(labelList(1, p));
+        auto grow = [&]()
+        {
+            for (const label q : labelList(ring.toc()))
+            {
+                for (const label c : pointCells[q]) for (const label r : quad_[c]) ring.insert(r);
+            }
+        };
+        grow();
+        const bool openEdge = ring.size() < 9 && !noSlipPoint_[p];
+        grow();
+        if (openEdge) grow();
+        ring.erase(p);
+        neighbours_[p] = ring.sortedToc();
     }
 }
 
@@ -122,62 +140,84 @@ void Foam::streamFunction2D::update(const surfaceScalarField& phi)
             }
         }
     }
-}
-
-void Foam::streamFunction2D::invert(const label c, const point& x, scalar& xi, scalar& eta, tensor& J) const
-{
-    const FixedList<label, 4>& q = quad_[c];
-    const point &P0 = planePoints_[q[0]], &P1 = planePoints_[q[1]], &P2 = planePoints_[q[2]],
-        &P3 = planePoints_[q[3]];
-    xi = eta = 0.5;
-    for (int it = 0; it < 30; ++it)
+    // the jets at the points, then each cell's interpolant
+    std::vector<Filtration::Jet2> jets(nPlane);
+    std::vector<Filtration::Point2> at;
+    std::vector<double> values;
+    for (label p = 0; p < nPlane; ++p)
     {
-        const vector dxi = (1 - eta)*(P1 - P0) + eta*(P2 - P3);
-        const vector deta = (1 - xi)*(P3 - P0) + xi*(P2 - P1);
-        const point at = (1 - xi)*(1 - eta)*P0 + xi*(1 - eta)*P1 + xi*eta*P2 + (1 - xi)*eta*P3;
-        const scalar det = dxi.x()*deta.y() - deta.x()*dxi.y();
-        J = tensor(dxi.x(), deta.x(), 0, dxi.y(), deta.y(), 0, 0, 0, 1);
-        const vector r = x - at;
-        const scalar dXi = (r.x()*deta.y() - deta.x()*r.y())/det;
-        const scalar dEta = (dxi.x()*r.y() - r.x()*dxi.y())/det;
-        xi += dXi;
-        eta += dEta;
-        if (mag(dXi) + mag(dEta) < 1e-13) break;
+        at.clear();
+        values.clear();
+        for (const label q : neighbours_[p])
+        {
+            at.push_back({planePoints_[q].x(), planePoints_[q].y()});
+            values.push_back(psi_[q]);
+        }
+        Filtration::fitJet({planePoints_[p].x(), planePoints_[p].y()}, psi_[p], at, values, noSlipPoint_[p], jets[p]);
+    }
+    // a point on a coupled patch (a processor cut, a periodic side) gets the mean of its sides'
+    // gradient and Hessian (psi itself may differ by a constant), so the interpolant stays
+    // continuous across the patch: the same normal velocity on both sides
+    vectorField g(mesh_.nPoints(), Zero);
+    symmTensorField H(mesh_.nPoints(), Zero);
+    scalarField count(mesh_.nPoints(), 0);
+    forAll(planePoint_, m)
+    {
+        const label p = planePoint_[m];
+        if (p < 0) continue;
+        g[m] = vector(jets[p].gx, jets[p].gy, 0);
+        H[m] = symmTensor(jets[p].hxx, jets[p].hxy, 0, jets[p].hyy, 0, 0);
+        count[m] = 1;
+    }
+    syncTools::syncPointList(mesh_, g, plusEqOp<vector>(), vector::zero);
+    syncTools::syncPointList(mesh_, H, plusEqOp<symmTensor>(), symmTensor::zero);
+    syncTools::syncPointList(mesh_, count, plusEqOp<scalar>(), scalar(0));
+    forAll(planePoint_, m)
+    {
+        const label p = planePoint_[m];
+        if (p < 0 || count[m] < 1.5) continue;
+        jets[p].gx = g[m].x()/count[m];
+        jets[p].gy = g[m].y()/count[m];
+        jets[p].hxx = H[m].xx()/count[m];
+        jets[p].hxy = H[m].xy()/count[m];
+        jets[p].hyy = H[m].yy()/count[m];
+    }
+    cellPsi_.clear();
+    cellPsi_.reserve(mesh_.nCells());
+    forAll(quad_, c)
+    {
+        std::array<Filtration::Point2, 4> P;
+        std::array<Filtration::Jet2, 4> J;
+        for (label k = 0; k < 4; ++k)
+        {
+            const label q = valid_[c] ? quad_[c][k] : 0;
+            P[k] = {planePoints_[q].x(), planePoints_[q].y()};
+            J[k] = jets[q];
+        }
+        cellPsi_.emplace_back(P, J);      // invalid cells: a placeholder never evaluated (has() false)
     }
 }
 
-void Foam::streamFunction2D::shape
-(
-    const label c, const scalar xi, const scalar eta, scalar& value, scalar& dxi, scalar& deta
-) const
+Foam::scalar Foam::streamFunction2D::evaluate(const label c, const point& x, scalar& px, scalar& py) const
 {
-    // psi = a(xi) (1 - g(eta)) + b(xi) g(eta) between the edges 0-1 (a) and 3-2 (b);
-    // g = eta, or eta^2 when edge 0-1 is a wall (psi - psi_wall ~ d^2: no slip)
-    const FixedList<label, 4>& q = quad_[c];
-    const scalar a = (1 - xi)*psi_[q[0]] + xi*psi_[q[1]], b = (1 - xi)*psi_[q[3]] + xi*psi_[q[2]];
-    const scalar g = onWall_[c] ? eta*eta : eta, dg = onWall_[c] ? 2*eta : 1;
-    value = a*(1 - g) + b*g;
-    dxi = (psi_[q[1]] - psi_[q[0]])*(1 - g) + (psi_[q[2]] - psi_[q[3]])*g;
-    deta = (b - a)*dg;
+    const Filtration::HermiteQuad& q = cellPsi_[c];
+    double xi, eta, gx, gy;
+    q.invert({x.x(), x.y()}, xi, eta);
+    const scalar value = q.evaluate(xi, eta, gx, gy);
+    px = gx;
+    py = gy;
+    return value;
 }
 
 Foam::vector Foam::streamFunction2D::velocity(const label c, const point& x) const
 {
-    scalar xi, eta, value, dxi, deta;
-    tensor J;
-    invert(c, x, xi, eta, J);
-    shape(c, xi, eta, value, dxi, deta);
-    // (dpsi/dxi, dpsi/deta) = J^T grad psi
-    const scalar det = J.xx()*J.yy() - J.xy()*J.yx();
-    const scalar px = (J.yy()*dxi - J.yx()*deta)/det, py = (-J.xy()*dxi + J.xx()*deta)/det;
+    scalar px, py;
+    evaluate(c, x, px, py);
     return vector(py, -px, 0);
 }
 
 Foam::scalar Foam::streamFunction2D::psi(const label c, const point& x) const
 {
-    scalar xi, eta, value, dxi, deta;
-    tensor J;
-    invert(c, x, xi, eta, J);
-    shape(c, xi, eta, value, dxi, deta);
-    return value;
+    scalar px, py;
+    return evaluate(c, x, px, py);
 }
