@@ -73,36 +73,55 @@ std::vector<Coupler::PointSample> Coupler::resolve(const std::vector<PointQuery>
                        asked & withDarcy ? fluid_.deposit(cell) : 0.0};
   };
   std::vector<PointSample> result(queries.size(), PointSample{-1, -1, {0, 0, 0}, 0.0, {0, 0, 0}, 0.0, 0.0, 0.0});
+  // the other ranks' answers to requests[r] (by slot); `search`: locate with a global search
+  auto askRanks = [&](const std::vector<std::vector<PointQuery>> &requests, bool search) {
+    std::vector<int> from;
+    const std::vector<PointQuery> wanted = exchangeWithRanks(comm_, requests, &from);
+    std::vector<std::vector<PointValue>> replies(nprocs_);
+    for (size_t k = 0; k < wanted.size(); ++k) {
+      const Vec3 x = {wanted[k].x[0], wanted[k].x[1], wanted[k].x[2]};
+      const long cell = search ? fluid_.locate(x, wanted[k].hint) : fluid_.walk(x, wanted[k].hint);
+      if (cell < 0) continue;
+      const PointSample s = sampleAt(wanted[k], cell);
+      replies[from[k]].push_back(
+          {wanted[k].slot, cell, {s.u[0], s.u[1], s.u[2]}, s.p, {s.f[0], s.f[1], s.f[2]}, s.cellSize, s.R, s.phi});
+    }
+    std::vector<int> owner;
+    const std::vector<PointValue> answered = exchangeWithRanks(comm_, replies, &owner);
+    for (size_t k = 0; k < answered.size(); ++k) {
+      PointSample &s = result[answered[k].slot];
+      if (s.rank >= 0) continue;                       // the first owner found wins
+      const PointValue &a = answered[k];
+      s = {owner[k], a.cell, {a.u[0], a.u[1], a.u[2]}, a.p, {a.f[0], a.f[1], a.f[2]}, a.cellSize, a.R, a.phi};
+    }
+  };
+  // 1. where each point was found last: a walk from that cell, here or on that rank
   std::vector<std::vector<PointQuery>> requests(nprocs_);
   for (size_t k = 0; k < queries.size(); ++k) {
+    const PointQuery &q = queries[k];
+    if (q.owner < 0 || q.hint < 0) continue;
+    if (q.owner != rank_) {
+      requests[q.owner].push_back({static_cast<int>(k), q.hint, q.owner, {q.x[0], q.x[1], q.x[2]}});
+      continue;
+    }
+    const long cell = fluid_.walk({q.x[0], q.x[1], q.x[2]}, q.hint);
+    if (cell >= 0) result[k] = sampleAt(q, cell);
+  }
+  if (nprocs_ > 1) askRanks(requests, false);
+  // 2. the rest: a search here, else on the ranks whose bounding box holds the point
+  for (auto &r : requests) r.clear();
+  for (size_t k = 0; k < queries.size(); ++k) {
+    if (result[k].rank >= 0) continue;
     const Vec3 x = {queries[k].x[0], queries[k].x[1], queries[k].x[2]};
-    const long cell = fluid_.locate(x, queries[k].hint);
+    const long cell = fluid_.locate(x, queries[k].owner == rank_ ? queries[k].hint : -1);
     if (cell >= 0) {
       result[k] = sampleAt(queries[k], cell);
       continue;
     }
     for (int r : ranksHolding(x, x))
-      if (r != rank_) requests[r].push_back({static_cast<int>(k), -1, {x[0], x[1], x[2]}});
+      if (r != rank_) requests[r].push_back({static_cast<int>(k), -1, -1, {x[0], x[1], x[2]}});
   }
-  // every rank takes part in the exchange, also with nothing to ask
-  std::vector<int> from;
-  const std::vector<PointQuery> wanted = exchangeWithRanks(comm_, requests, &from);
-  std::vector<std::vector<PointValue>> replies(nprocs_);
-  for (size_t k = 0; k < wanted.size(); ++k) {
-    const long cell = fluid_.locate({wanted[k].x[0], wanted[k].x[1], wanted[k].x[2]}, -1);
-    if (cell < 0) continue;
-    const PointSample s = sampleAt(wanted[k], cell);
-    replies[from[k]].push_back(
-        {wanted[k].slot, cell, {s.u[0], s.u[1], s.u[2]}, s.p, {s.f[0], s.f[1], s.f[2]}, s.cellSize, s.R, s.phi});
-  }
-  std::vector<int> owner;
-  const std::vector<PointValue> answered = exchangeWithRanks(comm_, replies, &owner);
-  for (size_t k = 0; k < answered.size(); ++k) {
-    PointSample &s = result[answered[k].slot];
-    if (s.rank >= 0) continue;                       // the first owner found wins
-    const PointValue &a = answered[k];
-    s = {owner[k], a.cell, {a.u[0], a.u[1], a.u[2]}, a.p, {a.f[0], a.f[1], a.f[2]}, a.cellSize, a.R, a.phi};
-  }
+  askRanks(requests, true);   // every rank takes part in the exchange, also with nothing to ask
   return result;
 }
 
@@ -125,7 +144,7 @@ void Coupler::exchange()
     long cell;
     dem_.sampleOwner(i, owner, cell);
     fresh[i] = owner < 0;
-    centres[i] = {i, owner == rank_ ? cell : -1, {x[i][0], x[i][1], x[i][2]}};
+    centres[i] = {i, cell, owner, {x[i][0], x[i][1], x[i][2]}};
   }
   const PressureForce model = settings_.pressureForce;
   const int askedAtCentre = (model == PressureForce::paper ? withPressure
@@ -136,7 +155,7 @@ void Coupler::exchange()
   for (int i = 0; i < n; ++i)
     if (centre[i].rank < 0) {
       x[i] = dem_.position(i);
-      retry.push_back({i, centres[i].hint, {x[i][0], x[i][1], x[i][2]}});
+      retry.push_back({i, centres[i].hint, centres[i].owner, {x[i][0], x[i][1], x[i][2]}});
     }
   const std::vector<PointSample> here = resolve(retry, askedAtCentre);   // collective, also when empty
   for (size_t k = 0; k < retry.size(); ++k) centre[retry[k].slot] = here[k];
@@ -153,7 +172,7 @@ void Coupler::exchange()
     firstPoint[i] = static_cast<int>(points.size());
     for (int m = 0; m < M; ++m) {
       const Vec3 &nm = apNormals_[m];
-      points.push_back({static_cast<int>(points.size()), centre[i].rank == rank_ ? centre[i].cell : -1,
+      points.push_back({static_cast<int>(points.size()), centre[i].cell, centre[i].rank,
                         {x[i][0] + r * nm[0], x[i][1] + r * nm[1], x[i][2] + r * nm[2]}});
     }
   }

@@ -110,7 +110,8 @@ private:
   struct PointQuery
   {
     int slot;        // index in the requester's query list
-    long hint;       // last cell on the answering rank, -1: search
+    long hint;       // the cell the point was found in last, on rank `owner`; -1: search
+    int owner;       // that rank, -1: none
     double x[3];
   };
   struct PointValue  // as sent back by the owner
@@ -134,8 +135,10 @@ private:
     double R = 0.0, phi = 0.0;   // Darcy resistance [1/s] and deposit field, only when asked for
   };
   enum Asked { velocityOnly = 0, withPressure = 1, withStress = 2, withDarcy = 4 };
-  //- Sample every query point on the rank owning it: here first, else the ranks whose bounding
-  //  box holds it (collective: every rank calls it, also with no queries).
+  //- Sample every query point on the rank owning it (collective: every rank calls it, also with
+  //  no queries). First where it was found last, by a walk from that cell on that rank (no search:
+  //  a point owned elsewhere costs a message, not a search on each rank); the rest by a search
+  //  here, else on the ranks whose bounding box holds it.
   std::vector<PointSample> resolve(const std::vector<PointQuery> &queries, int asked) const;
   std::vector<int> ranksHolding(const Vec3 &lo, const Vec3 &hi) const;
 };

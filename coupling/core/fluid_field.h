@@ -20,6 +20,9 @@ public:
 
   //- Cell containing x, searched from hint first (the particle's last cell); -1 if none here.
   virtual long locate(const Vec3 &x, long hint) const = 0;
+  //- The cell holding x found from hint without a global search, -1 when that fails (the point
+  //  may still lie on this rank's part); default: locate
+  virtual long walk(const Vec3 &x, long hint) const { return locate(x, hint); }
   virtual Vec3 velocity(long cell, const Vec3 &x) const = 0;
   virtual double pressure(long cell, const Vec3 &x) const = 0;        // [Pa]
   //- The flow's stress divergence f = -grad p + mu lap u - G [Pa/m] (= rho Du/Dt in a free

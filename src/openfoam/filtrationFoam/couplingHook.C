@@ -279,7 +279,7 @@ void Foam::couplingHook::beforeFluidStep()
     if (!coupler_) return;
     using clock = std::chrono::steady_clock;
     const auto t0 = clock::now();
-    fluid_->update(stressDivergence_, darcyLoad_);
+    fluid_->update(stressDivergence_, darcyLoad_, !frozenFlow_);
     coupler_->exchange();
     const auto t1 = clock::now();
     coupler_->advance();

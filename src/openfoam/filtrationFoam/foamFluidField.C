@@ -61,7 +61,7 @@ Foam::foamFluidField::foamFluidField
     update(false);
 }
 
-void Foam::foamFluidField::update(bool stressDivergence, bool darcyCoefficient)
+void Foam::foamFluidField::update(bool stressDivergence, bool darcyCoefficient, bool flowChanged)
 {
     // collective (processor patches): every rank calls it with the same flag
     stress_.reset(stressDivergence ? new volVectorField("couplingStress", undisturbedStress()) : nullptr);
@@ -90,6 +90,8 @@ void Foam::foamFluidField::update(bool stressDivergence, bool darcyCoefficient)
             }
         }
     }
+    // the interpolants depend on U, p and phi alone: a frozen flow keeps the first ones
+    if (!flowChanged && (Uint_.valid() || gradU_.valid())) return;
     if (interpolation_ == interpolationType::cellPoint)
     {
         Uint_.reset(new interpolationCellPoint<vector>(U_));
@@ -169,9 +171,17 @@ Foam::scalarField Foam::foamFluidField::cellSizes(const fvMesh& mesh)
 
 long Foam::foamFluidField::locate(const Filtration::Vec3& x, long hint) const
 {
+    // the walk, else the cell octree (a walk that left through a boundary face or cycled in a
+    // non-convex cell)
+    const long c = walk(x, hint);
+    return c >= 0 ? c : mesh_.findCell(toPoint(x));
+}
+
+long Foam::foamFluidField::walk(const Filtration::Vec3& x, long hint) const
+{
     // walk from the hint cell across the face the point lies furthest beyond (face planes:
-    // exact for convex cells with planar faces); leaving through a boundary face or a
-    // non-convex cell that makes the walk cycle falls back to the cell octree
+    // exact for convex cells with planar faces); -1 when it leaves through a boundary face (a
+    // processor cut, a periodic side, a wall) or cycles
     const point pt(toPoint(x));
     const vectorField& Cf = mesh_.faceCentres();
     const vectorField& Sf = mesh_.faceAreas();
@@ -196,7 +206,7 @@ long Foam::foamFluidField::locate(const Filtration::Vec3& x, long hint) const
         if (exit < 0) return c;
         c = mesh_.isInternalFace(exit) ? (own[exit] == c ? nei[exit] : own[exit]) : -1;
     }
-    return mesh_.findCell(pt);
+    return -1;
 }
 
 Filtration::Vec3 Foam::foamFluidField::velocity(long cell, const Filtration::Vec3& x) const

@@ -123,10 +123,12 @@ public:
 
     //- Interpolate from the current fields (call once per coupling interval, on every rank),
     //  with the stress divergence when the pressure force model needs it and the Darcy
-    //  resistance when the deposits' load does (depositLoad darcy)
-    void update(bool stressDivergence, bool darcyCoefficient = false);
+    //  resistance when the deposits' load does (depositLoad darcy); flowChanged false (a frozen
+    //  flow) keeps the interpolants of the first call
+    void update(bool stressDivergence, bool darcyCoefficient = false, bool flowChanged = true);
 
     long locate(const Filtration::Vec3& x, long hint) const override;
+    long walk(const Filtration::Vec3& x, long hint) const override;
     Filtration::Vec3 velocity(long cell, const Filtration::Vec3& x) const override;
     double pressure(long cell, const Filtration::Vec3& x) const override;
     Filtration::Vec3 stressDivergence(long cell, const Filtration::Vec3& x) const override;
