@@ -63,7 +63,8 @@ std::vector<int> Coupler::ranksHolding(const Vec3 &lo, const Vec3 &hi) const
   return ranks;
 }
 
-std::vector<Coupler::PointSample> Coupler::resolve(const std::vector<PointQuery> &queries, int asked) const
+std::vector<Coupler::PointSample> Coupler::resolve(const std::vector<PointQuery> &queries, int asked,
+                                                  bool wallEndsWalk) const
 {
   auto sampleAt = [&](const PointQuery &q, long cell) {
     const Vec3 x = {q.x[0], q.x[1], q.x[2]};
@@ -73,6 +74,7 @@ std::vector<Coupler::PointSample> Coupler::resolve(const std::vector<PointQuery>
                        asked & withDarcy ? fluid_.deposit(cell) : 0.0};
   };
   std::vector<PointSample> result(queries.size(), PointSample{-1, -1, {0, 0, 0}, 0.0, {0, 0, 0}, 0.0, 0.0, 0.0});
+  std::vector<char> settled(queries.size(), 0);     // outside the fluid by a walk that ended at a wall
   // the other ranks' answers to requests[r] (by slot); `search`: locate with a global search
   auto askRanks = [&](const std::vector<std::vector<PointQuery>> &requests, bool search) {
     std::vector<int> from;
@@ -81,6 +83,10 @@ std::vector<Coupler::PointSample> Coupler::resolve(const std::vector<PointQuery>
     for (size_t k = 0; k < wanted.size(); ++k) {
       const Vec3 x = {wanted[k].x[0], wanted[k].x[1], wanted[k].x[2]};
       const long cell = search ? fluid_.locate(x, wanted[k].hint) : fluid_.walk(x, wanted[k].hint);
+      if (cell == FluidField::beyondWall && wallEndsWalk) {
+        replies[from[k]].push_back({wanted[k].slot, cell, {0, 0, 0}, 0.0, {0, 0, 0}, 0.0, 0.0, 0.0});
+        continue;
+      }
       if (cell < 0) continue;
       const PointSample s = sampleAt(wanted[k], cell);
       replies[from[k]].push_back(
@@ -92,6 +98,10 @@ std::vector<Coupler::PointSample> Coupler::resolve(const std::vector<PointQuery>
       PointSample &s = result[answered[k].slot];
       if (s.rank >= 0) continue;                       // the first owner found wins
       const PointValue &a = answered[k];
+      if (a.cell == FluidField::beyondWall) {
+        settled[a.slot] = 1;
+        continue;
+      }
       s = {owner[k], a.cell, {a.u[0], a.u[1], a.u[2]}, a.p, {a.f[0], a.f[1], a.f[2]}, a.cellSize, a.R, a.phi};
     }
   };
@@ -106,12 +116,13 @@ std::vector<Coupler::PointSample> Coupler::resolve(const std::vector<PointQuery>
     }
     const long cell = fluid_.walk({q.x[0], q.x[1], q.x[2]}, q.hint);
     if (cell >= 0) result[k] = sampleAt(q, cell);
+    settled[k] = wallEndsWalk && cell == FluidField::beyondWall;
   }
   if (nprocs_ > 1) askRanks(requests, false);
   // 2. the rest: a search here, else on the ranks whose bounding box holds the point
   for (auto &r : requests) r.clear();
   for (size_t k = 0; k < queries.size(); ++k) {
-    if (result[k].rank >= 0) continue;
+    if (result[k].rank >= 0 || settled[k]) continue;
     const Vec3 x = {queries[k].x[0], queries[k].x[1], queries[k].x[2]};
     const long cell = fluid_.locate(x, queries[k].owner == rank_ ? queries[k].hint : -1);
     if (cell >= 0) {
@@ -172,14 +183,19 @@ void Coupler::exchange()
     firstPoint[i] = static_cast<int>(points.size());
     for (int m = 0; m < M; ++m) {
       const Vec3 &nm = apNormals_[m];
-      points.push_back({static_cast<int>(points.size()), centre[i].cell, centre[i].rank,
-                        {x[i][0] + r * nm[0], x[i][1] + r * nm[1], x[i][2] + r * nm[2]}});
+      // across a periodic side the point is its image in the box (the fluid is periodic there
+      // too; beyond it, it was taken for outside the fluid and searched for every interval), found
+      // by a search: a walk from the centre's far-away cell may end at a wall on the way
+      const Vec3 raw = {x[i][0] + r * nm[0], x[i][1] + r * nm[1], x[i][2] + r * nm[2]}, y = dem_.wrapped(raw);
+      const bool image = y[0] != raw[0] || y[1] != raw[1] || y[2] != raw[2];
+      points.push_back({static_cast<int>(points.size()), image ? -1 : centre[i].cell, image ? -1 : centre[i].rank,
+                        {y[0], y[1], y[2]}});
     }
   }
   // collective: ranks without large particles take part with an empty list
   int anyPoints = !points.empty(), everywhere = 0;
   MPI_Allreduce(&anyPoints, &everywhere, 1, MPI_INT, MPI_MAX, comm_);
-  const std::vector<PointSample> ap = everywhere ? resolve(points, askedAtCentre) : std::vector<PointSample>();
+  const std::vector<PointSample> ap = everywhere ? resolve(points, askedAtCentre, true) : std::vector<PointSample>();
 
   // 3. hand the samples to LIGGGHTS; particles found on no rank are outside the fluid
   std::vector<long> outside;

@@ -89,6 +89,12 @@ Vec3 DemHost::position(int i, double lead) const
   lmp_->domain->remap(x);
   return {x[0], x[1], x[2]};
 }
+Vec3 DemHost::wrapped(const Vec3 &x) const
+{
+  double y[3] = {x[0], x[1], x[2]};
+  lmp_->domain->remap(y);
+  return {y[0], y[1], y[2]};
+}
 Vec3 DemHost::velocity(int i) const { const double *v = lmp_->atom->v[i]; return {v[0], v[1], v[2]}; }
 double DemHost::radius(int i) const { return lmp_->atom->radius[i]; }
 double DemHost::mass(int i) const { return lmp_->atom->rmass[i]; }

@@ -40,6 +40,7 @@ public:
   long tag(int i) const;
   Vec3 position(int i) const;
   Vec3 position(int i, double lead) const;   // where a particle will be after `lead` seconds at its velocity
+  Vec3 wrapped(const Vec3 &x) const;         // x mapped into the box across its periodic sides
   Vec3 velocity(int i) const;
   double radius(int i) const;
   double mass(int i) const;

@@ -119,8 +119,8 @@ def test_restart_continues_the_run_exactly(tmp_path, check):
 def test_fibre_model_in_oil_same_on_two_ranks(tmp_path, check):
     """The default scene (the paper's fibre model in oil, README): the same captured and escaped
     counts on 2 ranks as on 1 (the contact sets across the ranks' boundary are gathered and
-    solved identically), particles conserved. Measured: 6 captured (4 on the fibres, 2 on
-    deposits) of 200, efficiency 0.03, pressure drop +0.96 %."""
+    solved identically), particles conserved. Measured: 7 captured (4 on the fibres, 3 on
+    deposits) of 200, efficiency 0.035, pressure drop +1.24 %."""
     one = run_case("fibreArray", tmp_path / "np1")
     two = run_case("fibreArray", tmp_path / "np2", np=2)
     for key in ("captured", "on_fibre", "agglomerated", "escaped_outlet"):

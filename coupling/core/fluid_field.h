@@ -20,8 +20,10 @@ public:
 
   //- Cell containing x, searched from hint first (the particle's last cell); -1 if none here.
   virtual long locate(const Vec3 &x, long hint) const = 0;
-  //- The cell holding x found from hint without a global search, -1 when that fails (the point
-  //  may still lie on this rank's part); default: locate
+  //- The cell holding x found from hint without a global search; beyondWall when that ended at a
+  //  wall (x lies beyond a wall face next to it: in the solid, or around a corner of it), -1
+  //  when it failed otherwise (x may still lie on this rank's part); default: locate
+  static constexpr long beyondWall = -2;
   virtual long walk(const Vec3 &x, long hint) const { return locate(x, hint); }
   virtual Vec3 velocity(long cell, const Vec3 &x) const = 0;
   virtual double pressure(long cell, const Vec3 &x) const = 0;        // [Pa]

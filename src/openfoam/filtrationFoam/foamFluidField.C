@@ -27,8 +27,14 @@ Foam::foamFluidField::foamFluidField
     depositSmoothing_(depositSmoothing), rawDeposit_(mesh_.nCells(), 0),
     drag_(darcy.dragField()), rawDrag_(drag_ ? mesh_.nCells() : 0, 0),
     interpolation_(interpolation), emptyDir_(-1), midPlane_(0), cellSize_(cellSizes(mesh_)),
-    wallFace_(mesh_.nCells(), -1)
+    wallFace_(mesh_.nCells(), -1),
+    wallBoundaryFace_(mesh_.nFaces() - mesh_.nInternalFaces(), false)
 {
+    for (const polyPatch& patch : mesh_.boundaryMesh())
+    {
+        if (!isA<wallPolyPatch>(patch)) continue;
+        forAll(patch, i) wallBoundaryFace_[patch.start() + i - mesh_.nInternalFaces()] = true;
+    }
     if (mesh_.nSolutionD() == 2)
     {
         const boundBox bb(mesh_.bounds());
@@ -172,16 +178,17 @@ Foam::scalarField Foam::foamFluidField::cellSizes(const fvMesh& mesh)
 long Foam::foamFluidField::locate(const Filtration::Vec3& x, long hint) const
 {
     // the walk, else the cell octree (a walk that left through a boundary face or cycled in a
-    // non-convex cell)
+    // non-convex cell); the octree alone: polyMesh::findCell would also find the point's tet
+    // (polyMeshTetDecomposition::findTet), which nothing here uses
     const long c = walk(x, hint);
-    return c >= 0 ? c : mesh_.findCell(toPoint(x));
+    return c >= 0 ? c : mesh_.cellTree().findInside(toPoint(x));
 }
 
 long Foam::foamFluidField::walk(const Filtration::Vec3& x, long hint) const
 {
     // walk from the hint cell across the face the point lies furthest beyond (face planes:
-    // exact for convex cells with planar faces); -1 when it leaves through a boundary face (a
-    // processor cut, a periodic side, a wall) or cycles
+    // exact for convex cells with planar faces); beyondWall when it leaves through a wall face,
+    // -1 through another boundary face (a processor cut, a periodic side) or when it cycles
     const point pt(toPoint(x));
     const vectorField& Cf = mesh_.faceCentres();
     const vectorField& Sf = mesh_.faceAreas();
@@ -204,7 +211,11 @@ long Foam::foamFluidField::walk(const Filtration::Vec3& x, long hint) const
             }
         }
         if (exit < 0) return c;
-        c = mesh_.isInternalFace(exit) ? (own[exit] == c ? nei[exit] : own[exit]) : -1;
+        if (!mesh_.isInternalFace(exit))
+        {
+            return wallBoundaryFace_[exit - mesh_.nInternalFaces()] ? beyondWall : -1;
+        }
+        c = own[exit] == c ? nei[exit] : own[exit];
     }
     return -1;
 }

@@ -88,6 +88,7 @@ private:
     scalar midPlane_;                 // 2D: the mesh's mid-plane along emptyDir_
     scalarField cellSize_;
     labelList wallFace_;          // per cell: its nearest resting no-slip wall face, -1: none
+    boolList wallBoundaryFace_;   // per boundary face: on a wall patch
     autoPtr<streamFunction2D> psi_;
     // per deposit cell, once: the stratified samples of its bounding box that lie in the cell
     // (single precision: 6^3 samples are 2.6 kB a cell; 2D: 12^2), for sphereOverlapFraction
