@@ -64,10 +64,9 @@ std::vector<int> Coupler::ranksHolding(const Vec3 &lo, const Vec3 &hi) const
 }
 
 std::vector<Coupler::PointSample> Coupler::resolve(const std::vector<PointQuery> &queries, int asked,
-                                                  bool wallEndsWalk) const
+                                                  bool auxiliary) const
 {
-  auto sampleAt = [&](const PointQuery &q, long cell) {
-    const Vec3 x = {q.x[0], q.x[1], q.x[2]};
+  auto sampleAt = [&](const Vec3 &x, long cell) {
     return PointSample{rank_, cell, fluid_.velocity(cell, x), asked & withPressure ? fluid_.pressure(cell, x) : 0.0,
                        asked & withStress ? fluid_.stressDivergence(cell, x) : Vec3{0, 0, 0}, fluid_.cellSize(cell),
                        asked & withDarcy ? fluid_.darcyCoefficient(cell) : 0.0,
@@ -81,14 +80,15 @@ std::vector<Coupler::PointSample> Coupler::resolve(const std::vector<PointQuery>
     const std::vector<PointQuery> wanted = exchangeWithRanks(comm_, requests, &from);
     std::vector<std::vector<PointValue>> replies(nprocs_);
     for (size_t k = 0; k < wanted.size(); ++k) {
-      const Vec3 x = {wanted[k].x[0], wanted[k].x[1], wanted[k].x[2]};
-      const long cell = search ? fluid_.locate(x, wanted[k].hint) : fluid_.walk(x, wanted[k].hint);
-      if (cell == FluidField::beyondWall && wallEndsWalk) {
+      Vec3 x = {wanted[k].x[0], wanted[k].x[1], wanted[k].x[2]};
+      const long cell = search ? fluid_.locate(x, wanted[k].hint)
+                               : auxiliary ? fluid_.walkAcross(x, wanted[k].hint) : fluid_.walk(x, wanted[k].hint);
+      if (cell == FluidField::beyondWall && auxiliary) {
         replies[from[k]].push_back({wanted[k].slot, cell, {0, 0, 0}, 0.0, {0, 0, 0}, 0.0, 0.0, 0.0});
         continue;
       }
       if (cell < 0) continue;
-      const PointSample s = sampleAt(wanted[k], cell);
+      const PointSample s = sampleAt(x, cell);
       replies[from[k]].push_back(
           {wanted[k].slot, cell, {s.u[0], s.u[1], s.u[2]}, s.p, {s.f[0], s.f[1], s.f[2]}, s.cellSize, s.R, s.phi});
     }
@@ -114,19 +114,21 @@ std::vector<Coupler::PointSample> Coupler::resolve(const std::vector<PointQuery>
       requests[q.owner].push_back({static_cast<int>(k), q.hint, q.owner, {q.x[0], q.x[1], q.x[2]}});
       continue;
     }
-    const long cell = fluid_.walk({q.x[0], q.x[1], q.x[2]}, q.hint);
-    if (cell >= 0) result[k] = sampleAt(q, cell);
-    settled[k] = wallEndsWalk && cell == FluidField::beyondWall;
+    Vec3 x = {q.x[0], q.x[1], q.x[2]};
+    const long cell = auxiliary ? fluid_.walkAcross(x, q.hint) : fluid_.walk(x, q.hint);
+    if (cell >= 0) result[k] = sampleAt(x, cell);
+    settled[k] = auxiliary && cell == FluidField::beyondWall;
   }
   if (nprocs_ > 1) askRanks(requests, false);
   // 2. the rest: a search here, else on the ranks whose bounding box holds the point
   for (auto &r : requests) r.clear();
   for (size_t k = 0; k < queries.size(); ++k) {
     if (result[k].rank >= 0 || settled[k]) continue;
-    const Vec3 x = {queries[k].x[0], queries[k].x[1], queries[k].x[2]};
+    // an auxiliary point beyond a periodic side: its image in the DEM box
+    const Vec3 raw = {queries[k].x[0], queries[k].x[1], queries[k].x[2]}, x = auxiliary ? dem_.wrapped(raw) : raw;
     const long cell = fluid_.locate(x, queries[k].owner == rank_ ? queries[k].hint : -1);
     if (cell >= 0) {
-      result[k] = sampleAt(queries[k], cell);
+      result[k] = sampleAt(x, cell);
       continue;
     }
     for (int r : ranksHolding(x, x))
@@ -183,13 +185,10 @@ void Coupler::exchange()
     firstPoint[i] = static_cast<int>(points.size());
     for (int m = 0; m < M; ++m) {
       const Vec3 &nm = apNormals_[m];
-      // across a periodic side the point is its image in the box (the fluid is periodic there
-      // too; beyond it, it was taken for outside the fluid and searched for every interval), found
-      // by a search: a walk from the centre's far-away cell may end at a wall on the way
-      const Vec3 raw = {x[i][0] + r * nm[0], x[i][1] + r * nm[1], x[i][2] + r * nm[2]}, y = dem_.wrapped(raw);
-      const bool image = y[0] != raw[0] || y[1] != raw[1] || y[2] != raw[2];
-      points.push_back({static_cast<int>(points.size()), image ? -1 : centre[i].cell, image ? -1 : centre[i].rank,
-                        {y[0], y[1], y[2]}});
+      // as it lies: beyond a periodic side, the walk from the centre's cell carries it across to
+      // its image (resolve, auxiliary)
+      points.push_back({static_cast<int>(points.size()), centre[i].cell, centre[i].rank,
+                        {x[i][0] + r * nm[0], x[i][1] + r * nm[1], x[i][2] + r * nm[2]}});
     }
   }
   // collective: ranks without large particles take part with an empty list

@@ -138,11 +138,12 @@ private:
   //- Sample every query point on the rank owning it (collective: every rank calls it, also with
   //  no queries). First where it was found last, by a walk from that cell on that rank (no search:
   //  a point owned elsewhere costs a message, not a search on each rank); the rest by a search
-  //  here, else on the ranks whose bounding box holds it. wallEndsWalk: a walk that ends at a
-  //  wall settles the point as outside the fluid, unsearched (auxiliary points: one taken for
-  //  outside only makes its particle keep the centre sample; a search for each point in a fibre
-  //  was 40 % of a plugging run).
-  std::vector<PointSample> resolve(const std::vector<PointQuery> &queries, int asked, bool wallEndsWalk = false) const;
+  //  here, else on the ranks whose bounding box holds it. auxiliary (points around a particle,
+  //  walked from its centre's cell): the walk is carried across periodic sides to the point's
+  //  image there, the search takes its image in the DEM box, and a walk that ends at a wall
+  //  settles the point as outside the fluid, unsearched (one taken for outside only makes its
+  //  particle keep its centre sample).
+  std::vector<PointSample> resolve(const std::vector<PointQuery> &queries, int asked, bool auxiliary = false) const;
   std::vector<int> ranksHolding(const Vec3 &lo, const Vec3 &hi) const;
 };
 

@@ -25,6 +25,9 @@ public:
   //  when it failed otherwise (x may still lie on this rank's part); default: locate
   static constexpr long beyondWall = -2;
   virtual long walk(const Vec3 &x, long hint) const { return locate(x, hint); }
+  //- walk, carried across the periodic sides of the fluid: x becomes its image there (a point
+  //  near a particle beyond a periodic side); default: walk
+  virtual long walkAcross(Vec3 &x, long hint) const { return walk(x, hint); }
   virtual Vec3 velocity(long cell, const Vec3 &x) const = 0;
   virtual double pressure(long cell, const Vec3 &x) const = 0;        // [Pa]
   //- The flow's stress divergence f = -grad p + mu lap u - G [Pa/m] (= rho Du/Dt in a free

@@ -3,6 +3,7 @@
 #include "indexedOctree.H"
 #include "leastSquaresGrad.H"
 #include "wallPolyPatch.H"
+#include "cyclicPolyPatch.H"
 #include "darcyResistance.H"
 #include "seriesPressureGradient.H"
 #include "sphere_box_overlap.h"
@@ -186,15 +187,31 @@ long Foam::foamFluidField::locate(const Filtration::Vec3& x, long hint) const
 
 long Foam::foamFluidField::walk(const Filtration::Vec3& x, long hint) const
 {
-    // walk from the hint cell across the face the point lies furthest beyond (face planes:
-    // exact for convex cells with planar faces); beyondWall when it leaves through a wall face,
-    // -1 through another boundary face (a processor cut, a periodic side) or when it cycles
-    const point pt(toPoint(x));
+    point pt(toPoint(x));
+    return walkFrom(pt, (hint >= 0 && hint < mesh_.nCells()) ? label(hint) : -1, false);
+}
+
+long Foam::foamFluidField::walkAcross(Filtration::Vec3& x, long hint) const
+{
+    point pt(toPoint(x));
+    const long c = walkFrom(pt, (hint >= 0 && hint < mesh_.nCells()) ? label(hint) : -1, true);
+    for (direction d = 0; d < vector::nComponents; ++d)
+    {
+        if (label(d) != emptyDir_) x[d] = pt[d];
+    }
+    return c;
+}
+
+long Foam::foamFluidField::walkFrom(point& pt, label c, bool acrossCyclics) const
+{
+    // walk from cell c across the face the point lies furthest beyond (face planes: exact for
+    // convex cells with planar faces); beyondWall when it leaves through a wall face, -1 through
+    // another boundary face (a processor cut; a periodic side unless acrossCyclics) or when it
+    // cycles. Across a translational cyclic face the point moves by the partner face's offset.
     const vectorField& Cf = mesh_.faceCentres();
     const vectorField& Sf = mesh_.faceAreas();
     const labelUList& own = mesh_.faceOwner();
     const labelUList& nei = mesh_.faceNeighbour();
-    label c = (hint >= 0 && hint < mesh_.nCells()) ? label(hint) : -1;
     for (int step = 0; c >= 0 && step < maxWalk_; ++step)
     {
         label exit = -1;
@@ -211,11 +228,20 @@ long Foam::foamFluidField::walk(const Filtration::Vec3& x, long hint) const
             }
         }
         if (exit < 0) return c;
-        if (!mesh_.isInternalFace(exit))
+        if (mesh_.isInternalFace(exit))
         {
-            return wallBoundaryFace_[exit - mesh_.nInternalFaces()] ? beyondWall : -1;
+            c = own[exit] == c ? nei[exit] : own[exit];
+            continue;
         }
-        c = own[exit] == c ? nei[exit] : own[exit];
+        if (wallBoundaryFace_[exit - mesh_.nInternalFaces()]) return beyondWall;
+        const polyPatch& patch = mesh_.boundaryMesh()[mesh_.boundaryMesh().whichPatch(exit)];
+        if (!acrossCyclics || !isA<cyclicPolyPatch>(patch)) return -1;
+        const cyclicPolyPatch& cyclic = refCast<const cyclicPolyPatch>(patch);
+        if (!cyclic.parallel()) return -1;           // rotational: not carried
+        const cyclicPolyPatch& partner = cyclic.neighbPatch();
+        const label i = exit - cyclic.start();
+        pt += Cf[partner.start() + i] - Cf[exit];
+        c = partner.faceCells()[i];
     }
     return -1;
 }

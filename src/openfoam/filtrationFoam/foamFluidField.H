@@ -98,6 +98,10 @@ private:
 
     static constexpr int maxWalk_ = 64;     // cells walked from the hint before searching
 
+    //- The face walk from cell c to pt; across translational cyclic faces when acrossCyclics,
+    //  moving pt to its image
+    long walkFrom(point& pt, label c, bool acrossCyclics) const;
+
     //- x as a point, on the mid-plane of a 2D mesh
     point toPoint(const Filtration::Vec3& x) const
     {
@@ -130,6 +134,7 @@ public:
 
     long locate(const Filtration::Vec3& x, long hint) const override;
     long walk(const Filtration::Vec3& x, long hint) const override;
+    long walkAcross(Filtration::Vec3& x, long hint) const override;
     Filtration::Vec3 velocity(long cell, const Filtration::Vec3& x) const override;
     double pressure(long cell, const Filtration::Vec3& x) const override;
     Filtration::Vec3 stressDivergence(long cell, const Filtration::Vec3& x) const override;
