@@ -212,7 +212,10 @@ def run_dpmfoam(case):
     moving = 0
     if end.exists():
         body = end.read_text()
-        vals = re.findall(r"\(\s*(\S+)\s+(\S+)\s+(\S+)\s*\)", body[body.find("("):])
+        # the vectors "(u v w)" of the list after its size line (the banner holds parentheses too)
+        start = re.search(r"\n\s*\d+\s*\n\s*\(", body)
+        number = r"([^\s()]+)"          # not \S+: the last vector's "0)" would take the list's ")"
+        vals = re.findall(rf"\(\s*{number}\s+{number}\s+{number}\s*\)", body[start.end():]) if start else []
         moving = sum(1 for v in vals if math.hypot(*map(float, v)) > 0)
     stuck = re.findall(r"Parcel fate: patch fibre.*?- stick\s*=\s*(\d+)", text, re.S)
     return {"added": added[-1] if added else 0, "remaining": current[-1] if current else 0,
