@@ -40,14 +40,23 @@ DemHost::~DemHost() { delete lmp_; }
 void DemHost::file(const std::string &deck)
 {
   std::string path = deck;
+  setUp_ = false;
   lmp_->input->file(&path[0]);
 }
 
-void DemHost::command(const std::string &line)
+void DemHost::execute(const std::string &line)
 {
   std::string copy = line;
   lmp_->input->one(&copy[0]);
 }
+
+void DemHost::command(const std::string &line)
+{
+  setUp_ = false;
+  execute(line);
+}
+
+void DemHost::setting(const std::string &line) { execute(line); }
 
 bool DemHost::hasVariable(const std::string &name)
 {
@@ -220,7 +229,8 @@ void DemHost::writeVariables(const std::vector<std::string> &names, const std::s
 
 void DemHost::run(long steps)
 {
-  command("run " + std::to_string(steps) + " pre yes post no");
+  execute("run " + std::to_string(steps) + (setUp_ ? " pre no" : " pre yes") + " post no");
+  setUp_ = true;
 }
 
 long DemHost::remove(const std::vector<long> &tags)

@@ -28,7 +28,10 @@ public:
   DemHost &operator=(const DemHost &) = delete;
 
   void file(const std::string &deck);          // run an input deck
-  void command(const std::string &line);       // run one command
+  void command(const std::string &line);       // run one command (the next run sets up again)
+  //- A command that leaves the last run's set-up valid (fix_modify of a coefficient, variable):
+  //  the next run continues without LIGGGHTS's set-up
+  void setting(const std::string &line);
   double variable(const std::string &name);    // evaluate an equal-style deck variable
   bool hasVariable(const std::string &name);
 
@@ -56,6 +59,9 @@ public:
   double timestep() const;
   //- x and its periodic images (across each periodic side of the DEM box within r of it)
   std::vector<Vec3> periodicImages(const Vec3 &x, double r) const;
+  //- Advance `steps` DEM steps. Only the first run, and a run after a command() (atoms removed,
+  //  a restart written, a deck read), sets up (re-neighbouring, ghosts, set-up forces, mesh
+  //  walls); the others continue where the last one stopped (`run N pre no`).
   void run(long steps);
   //- Remove particles by tag (all ranks call it); returns how many were removed in all.
   long remove(const std::vector<long> &tags);
@@ -72,6 +78,8 @@ public:
 
 private:
   LAMMPS_NS::LAMMPS *lmp_;
+  bool setUp_ = false;                      // the last run's set-up still holds
+  void execute(const std::string &line);
   class LAMMPS_NS::FixPropertyAtom *property(const char *name, int ncomponents) const;
   class LAMMPS_NS::FixPropertyAtom *required(class LAMMPS_NS::FixPropertyAtom *p) const;
   class LAMMPS_NS::FixPropertyAtom *state_ = nullptr, *fluidVelocity_ = nullptr, *fluidForce_ = nullptr,
