@@ -72,7 +72,10 @@ target_include_directories(filtration_liggghts SYSTEM PUBLIC ${STAGE})
 target_include_directories(filtration_liggghts PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            ${PROJECT_SOURCE_DIR}/coupling/core)   # header-only coupling core (drag laws)
 # -Wmaybe-uninitialized fires inside LIGGGHTS' own inlined templates (vector_liggghts.h), not our code
-target_compile_options(filtration_liggghts PRIVATE ${FILTRATION_WARNINGS} -Wno-maybe-uninitialized)
+# -fno-semantic-interposition: the fixes' per-particle helpers (drag coefficient, fluid velocity) may
+# be inlined into their loops; a shared library's functions otherwise go through the PLT
+target_compile_options(filtration_liggghts PRIVATE ${FILTRATION_WARNINGS} -Wno-maybe-uninitialized
+                       -fno-semantic-interposition)
 target_link_libraries(filtration_liggghts PUBLIC ${LIGGGHTS_LIB} MPI::MPI_CXX PRIVATE filtration_contact)
 # keep the library linked even though nothing calls into it by symbol: registration is at load
 target_link_options(filtration_liggghts INTERFACE "LINKER:--no-as-needed")

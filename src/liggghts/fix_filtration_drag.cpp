@@ -60,6 +60,10 @@ FixFiltrationDrag::FixFiltrationDrag(LAMMPS *lmp, int narg, char **arg)
   if (!(mu > 0.0)) error->all(FLERR, "fix filtration/drag: 'mu' (dynamic viscosity, Pa s) must be given and > 0");
   if (!(rho_f >= 0.0)) error->all(FLERR, "fix filtration/drag: 'rho_f' (fluid density) must be given and >= 0");
   if (!atom->rmass_flag || !atom->radius_flag) error->all(FLERR, "fix filtration/drag needs atom_style granular");
+  buoyant = g_buoyancy[0] != 0.0 || g_buoyancy[1] != 0.0 || g_buoyancy[2] != 0.0;
+  reynoldsDependent = law != Filtration::DragLaw::stokes && law != Filtration::DragLaw::none;
+  for (double Re_s : Filtration::dragJumps(law))
+    jumps.push_back({Re_s, Filtration::dragCorrection(law, Re_s * (1.0 - 1e-12)), Filtration::dragCorrection(law, Re_s)});
   vector_flag = 1;
   size_vector = 1;
   global_freq = 1;
@@ -138,25 +142,34 @@ void FixFiltrationDrag::halfStep(bool subtract_previous)
     memory->destroy(old);
     nmax = atom->nmax;
   }
-  const double h = 0.5 * update->dt;
+  const double h = 0.5 * update->dt, inv_h = 1.0 / h;
   double **v = atom->v, **f = atom->f;
   const double *radius = atom->radius, *rmass = atom->rmass;
   const int *mask = atom->mask;
-  double local_maxRe = 0.0;
+  // the per-particle properties looked up once per half kick (this loop is most of a drag-only
+  // DEM step: no division, square root or call per particle on the Stokes path)
+  double *const *J_atom = fluidImpulse ? fluidImpulse->array_atom : NULL;
+  double *const *Fp_atom = coupled ? fluidForce->array_atom : NULL;
+  const double *state_atom = state ? state->vector_atom : NULL;
+  double *beta_atom = dragCoefficient ? dragCoefficient->vector_atom : NULL;
+  const double stokes_per_d = law == Filtration::DragLaw::none ? 0.0 : 3.0 * M_PI * mu;
+  double max_wd2 = 0.0;                          // the largest (|u_f - v| d)^2: Re = rho_f/mu sqrt of it
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
     const double m = rmass[i], d = 2.0 * radius[i];
+    double *vi = v[i], *fi = f[i], *dragi = drag[i];
     double uf[3];
     fluidVelocityOf(i, uf);
-    double Fo[3], rel[3], Re = 0.0;
+    double Fo[3], rel[3];
     for (int k = 0; k < 3; ++k) {
-      Fo[k] = f[i][k] - (subtract_previous ? drag[i][k] : 0.0);   // other forces of the step
-      rel[k] = uf[k] - v[i][k];
+      Fo[k] = fi[k] - (subtract_previous ? dragi[k] : 0.0);   // other forces of the step
+      rel[k] = uf[k] - vi[k];
     }
-    const double beta = dragCoefficientOf(i, uf, &Re);
-    local_maxRe = std::max(local_maxRe, Re);
-    const bool held = state && state->vector_atom[i] == Filtration::IMMOBILISED;
-    if (dragCoefficient) dragCoefficient->vector_atom[i] = beta;
+    const double wd2 = (rel[0] * rel[0] + rel[1] * rel[1] + rel[2] * rel[2]) * d * d;
+    max_wd2 = std::max(max_wd2, wd2);
+    const double beta = reynoldsDependent ? dragCoefficientOf(i, uf) : stokes_per_d * d;
+    const bool held = state_atom && state_atom[i] == Filtration::IMMOBILISED;
+    if (beta_atom) beta_atom[i] = beta;
     double Fextra[3], Fdrag[3] = {0.0, 0.0, 0.0}, Fall[3];
     otherFluidForce(i, Fextra);    // forces this fix adds besides drag: buoyancy, the coupling layer's fluid force
     for (int k = 0; k < 3; ++k) Fall[k] = Fo[k] + Fextra[k];
@@ -165,23 +178,27 @@ void FixFiltrationDrag::halfStep(bool subtract_previous)
       // particle free to relax; held, it would be limited to m u/h and underrate blow-off)
       for (int k = 0; k < 3; ++k) Fdrag[k] = beta * rel[k];
     } else if (beta > 0.0) {
-      // v goes to Ue + (v - Ue) exp(-h/tau) in the coming half kick, with the other forces
-      double vnew[3], a_other[3];
-      const Filtration::StepRelaxation step = Filtration::relaxStep(v[i], uf, Fall, m, beta, h);
-      for (int k = 0; k < 3; ++k) {
-        vnew[k] = step.v[k];
-        a_other[k] = Fall[k] / m;
+      // v goes to Ue + (v - Ue) exp(-h/tau) in the coming half kick, with the other forces; the
+      // drag is what the kick needs besides them, m (v_new - v)/h - F_other
+      const Filtration::StepRelaxation step = Filtration::relaxStep(vi, uf, Fall, m, beta, h);
+      double vnew[3] = {step.v[0], step.v[1], step.v[2]};
+      if (!jumps.empty()) {
+        const double inv_m = 1.0 / m;
+        const double a_other[3] = {Fall[0] * inv_m, Fall[1] * inv_m, Fall[2] * inv_m};
+        holdAtDragJump(d, m, uf, a_other, rel, vnew);
       }
-      holdAtDragJump(d, m, uf, a_other, rel, vnew);
-      for (int k = 0; k < 3; ++k) Fdrag[k] = m * ((vnew[k] - v[i][k]) / h - a_other[k]);
+      const double m_h = m * inv_h;
+      for (int k = 0; k < 3; ++k) Fdrag[k] = m_h * (vnew[k] - vi[k]) - Fall[k];
     }
+    double *impulse = J_atom ? J_atom[i] : NULL;
+    const double *Fp = impulse ? Fp_atom[i] : NULL;
     for (int k = 0; k < 3; ++k) {
-      f[i][k] = Fall[k] + Fdrag[k];
-      drag[i][k] = Fextra[k] + Fdrag[k];
-      if (fluidImpulse) fluidImpulse->array_atom[i][k] += (Fdrag[k] + fluidForce->array_atom[i][k]) * h;
+      fi[k] = Fall[k] + Fdrag[k];
+      dragi[k] = Fextra[k] + Fdrag[k];
+      if (impulse) impulse[k] += (Fdrag[k] + Fp[k]) * h;
     }
   }
-  MPI_Allreduce(&local_maxRe, &maxRe, 1, MPI_DOUBLE, MPI_MAX, world);
+  maxRe = rho_f / mu * std::sqrt(max_wd2);     // reduced over the ranks only when asked (compute_vector)
 }
 
 // At an upward jump of the law (dragJumps) with an external force between the drags just below
@@ -196,11 +213,10 @@ void FixFiltrationDrag::holdAtDragJump(double d, double m, const double *uf, con
   double r[3];
   for (int k = 0; k < 3; ++k) r[k] = uf[k] - vnew[k];
   const double w_new = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
-  for (double Re_s : Filtration::dragJumps(law)) {
-    const double w_s = Re_s * mu / (rho_f * d);
+  for (const Jump &jump : jumps) {
+    const double w_s = jump.Re * mu / (rho_f * d);
     const double stokes = 3.0 * M_PI * mu * d * w_s;
-    const double below = stokes * Filtration::dragCorrection(law, Re_s * (1.0 - 1e-12));
-    const double above = stokes * Filtration::dragCorrection(law, Re_s);
+    const double below = stokes * jump.below, above = stokes * jump.above;
     const bool held_there = std::abs(w - w_s) <= 1e-9 * w_s;      // held at the jump before
     if (!(below < F && F < above) || w_new <= 0.0) continue;
     if (!held_there && (w - w_s) * (w_new - w_s) >= 0.0) continue;
@@ -215,21 +231,24 @@ void FixFiltrationDrag::fluidVelocityOf(int i, double *uf) const
   for (int k = 0; k < 3; ++k) uf[k] = flowScale * u[k];
 }
 
-double FixFiltrationDrag::dragCoefficientOf(int i, const double *uf, double *Re_out) const
+double FixFiltrationDrag::dragCoefficientOf(int i, const double *uf, double *wd2) const
 {
   const double *v = atom->v[i], d = 2.0 * atom->radius[i];
-  const double w = std::sqrt((uf[0] - v[0]) * (uf[0] - v[0]) + (uf[1] - v[1]) * (uf[1] - v[1]) +
-                             (uf[2] - v[2]) * (uf[2] - v[2]));
-  const double Re = rho_f * w * d / mu;
-  if (Re_out) *Re_out = Re;
-  return 3.0 * M_PI * mu * d * Filtration::dragCorrection(law, Re);
+  const double w2 = (uf[0] - v[0]) * (uf[0] - v[0]) + (uf[1] - v[1]) * (uf[1] - v[1]) + (uf[2] - v[2]) * (uf[2] - v[2]);
+  if (wd2) *wd2 = w2 * d * d;
+  const double stokes = 3.0 * M_PI * mu * d;
+  // a law without Re (Stokes, none) needs no square root per particle
+  if (!reynoldsDependent) return law == Filtration::DragLaw::none ? 0.0 : stokes;
+  return stokes * Filtration::dragCorrection(law, rho_f / mu * std::sqrt(w2) * d);
 }
 
 void FixFiltrationDrag::otherFluidForce(int i, double *F) const
 {
-  const double d = 2.0 * atom->radius[i], volume = M_PI / 6.0 * d * d * d;
   const double *Fp = coupled ? fluidForce->array_atom[i] : NULL;   // the coupling layer's pressure force
-  for (int k = 0; k < 3; ++k) F[k] = -rho_f * volume * g_buoyancy[k] + (Fp ? Fp[k] : 0.0);
+  for (int k = 0; k < 3; ++k) F[k] = Fp ? Fp[k] : 0.0;
+  if (!buoyant) return;
+  const double d = 2.0 * atom->radius[i], volume = M_PI / 6.0 * d * d * d;
+  for (int k = 0; k < 3; ++k) F[k] -= rho_f * volume * g_buoyancy[k];
 }
 
 Filtration::StepRelaxation FixFiltrationDrag::freeStep(int i, double dt) const
@@ -271,5 +290,7 @@ int FixFiltrationDrag::modify_param(int narg, char **arg)
 
 double FixFiltrationDrag::compute_vector(int)
 {
-  return maxRe;
+  double all = 0.0;      // every rank evaluates a variable or thermo output: a collective call
+  MPI_Allreduce(&maxRe, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+  return all;
 }

@@ -34,6 +34,7 @@
 #ifndef FILTRATION_FIX_DRAG_H
 #define FILTRATION_FIX_DRAG_H
 
+#include <vector>
 #include "fix.h"
 #include "drag_laws.h"
 #include "step_relaxation.h"
@@ -74,12 +75,18 @@ private:
   class FixPropertyAtom *dragCoefficient;   // beta per particle, for the state fix's glide friction
   double **drag;          // force this fix added in the last half step, per local atom
   int nmax;
-  double maxRe;           // largest particle Reynolds number of the last evaluation
+  double maxRe;           // largest particle Reynolds number of the last evaluation, on this rank
+  //- the law's upward jumps: Re_s and the corrections just below and at it (none: Stokes etc.)
+  struct Jump { double Re, below, above; };
+  std::vector<Jump> jumps;
 
   class FixFiltrationState *contacts = nullptr;
 
   void halfStep(bool subtract_previous);
-  double dragCoefficientOf(int i, const double *uf, double *Re = nullptr) const;
+  //- beta = 3 pi mu d phi(Re) of local atom i; wd2: (|u_f - v| d)^2, for the largest Re
+  double dragCoefficientOf(int i, const double *uf, double *wd2 = nullptr) const;
+  bool buoyant = false;                  // g_buoyancy is not zero
+  bool reynoldsDependent = true;         // phi depends on Re (all laws but stokes and none)
   void fluidVelocityOf(int i, double *uf) const;
   double flowScale = 1.0;
   void otherFluidForce(int i, double *F) const;

@@ -278,7 +278,7 @@ ParticleStep FixFiltrationState::particleStep(int i) const
                                 : relaxStep(atom->v[i], zero, atom->f[i], p.mass, 0.0, update->dt);
   for (int d = 0; d < 3; ++d) p.A[d] = s.v[d];
   p.W = s.W;
-  p.decay = s.decay;
+  p.decay = s.decay();
   return p;
 }
 

@@ -15,22 +15,31 @@ namespace Filtration {
 struct StepRelaxation {
   double v[3];     // velocity at the end of the step
   double W;        // step resistance [kg/s]
-  double decay;    // e = exp(-h/tau)
+  double hb, m;    // h beta and m: h/tau = hb/m (hb 0 without drag)
+  double decay() const { return std::exp(-hb / m); }   // e (not needed by the drag's half kicks)
 };
 
 inline StepRelaxation relaxStep(const double *v, const double *uf, const double *F, double m, double beta, double h)
 {
   StepRelaxation s;
+  s.m = m;
   if (!(beta > 0.0)) {
     for (int d = 0; d < 3; ++d) s.v[d] = v[d] + h * F[d] / m;
     s.W = m / h;
-    s.decay = 1.0;
+    s.hb = 0.0;
     return s;
   }
-  const double x = h * beta / m, relaxed = -std::expm1(-x);     // 1 - e, accurate for small x
-  for (int d = 0; d < 3; ++d) s.v[d] = v[d] + relaxed * (uf[d] + F[d] / beta - v[d]);
+  s.hb = h * beta;
+  const double inv_beta = 1.0 / beta;
+  if (s.hb > 40.0 * m) {
+    // h/tau > 40 (oil: thousands): 1 - e is 1 to the last bit, the particle ends on U_e
+    for (int d = 0; d < 3; ++d) s.v[d] = uf[d] + F[d] * inv_beta;
+    s.W = beta;
+    return s;
+  }
+  const double relaxed = -std::expm1(-s.hb / m);     // 1 - e, accurate for small h/tau
+  for (int d = 0; d < 3; ++d) s.v[d] = v[d] + relaxed * (uf[d] + F[d] * inv_beta - v[d]);
   s.W = beta / relaxed;
-  s.decay = std::exp(-x);
   return s;
 }
 

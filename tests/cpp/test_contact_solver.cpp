@@ -32,7 +32,7 @@ ParticleStep stepOf(const Particle &p, const double *uf, const double *F, double
   }
   q.W = s.W;
   q.mass = p.m;
-  q.decay = s.decay;
+  q.decay = s.decay();
   q.held_before = held;
   return q;
 }
