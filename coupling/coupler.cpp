@@ -4,6 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include "core/momentum_exchange.h"
 #include "core/rank_exchange.h"
 #include "particle_state.h"
@@ -11,14 +14,6 @@
 namespace Filtration {
 
 namespace {
-
-struct SourceItem
-{
-  long cell;
-  double beta;
-  double u[3];
-  double D[3];
-};
 
 struct StuckSphere
 {
@@ -44,6 +39,13 @@ Coupler::Coupler(DemHost &dem, FluidField &fluid, const CouplingSettings &settin
   apAntipodes_ = auxiliaryPointAntipodes(apNormals_);
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &nprocs_);
+#ifdef __GLIBC__
+  // every interval builds and frees per-particle buffers of MBs (samples, queries, sources); by
+  // default glibc maps such blocks afresh and trims the heap after them, so each interval paid the
+  // page faults of zeroing them again (14 % of a 1e5-particle run). Freed memory stays in the heap.
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
   Vec3 lo, hi;
   fluid_.localBounds(lo, hi);
   boundsLo_.resize(nprocs_);
@@ -285,9 +287,9 @@ void Coupler::advance()
     if (intervals_ % settings_.rampEvery == 0) {
       char line[128];
       std::snprintf(line, sizeof line, "fix_modify drag scale %.17g", flowScale_);
-      dem_.command(line);
+      dem_.setting(line);
       std::snprintf(line, sizeof line, "variable flow_scale equal %.17g", flowScale_);
-      dem_.command(line);
+      dem_.setting(line);
     }
   }
   ++intervals_;
@@ -300,9 +302,9 @@ void Coupler::advance()
 void Coupler::feedback()
 {
   dem_.bindProperties();
-  const double interval = settings_.demStepsPerInterval * dem_.timestep();
+  const double perInterval = 1.0 / (settings_.demStepsPerInterval * dem_.timestep());
   lastFluidForce_ = {0, 0, 0};
-  std::vector<std::vector<SourceItem>> items(nprocs_);
+  std::vector<std::vector<ParticleDrag>> items(nprocs_);      // sent to the rank owning the cell
   std::vector<std::vector<StuckSphere>> spheres(nprocs_);
   if (settings_.momentumFeedback) items[rank_].reserve(dem_.nLocal());
   for (int i = 0; i < dem_.nLocal(); ++i) {
@@ -312,34 +314,30 @@ void Coupler::feedback()
     dem_.sampleOwner(i, owner, cell);
     const Vec3 J = dem_.takeFluidImpulse(i);
     if (owner < 0) continue;                          // inserted during the interval: next time
-    const Vec3 u = dem_.fluidVelocity(i), v = dem_.velocity(i), x = dem_.position(i);
+    const Vec3 u = dem_.fluidVelocity(i), v = dem_.velocity(i);
     const double d = 2.0 * dem_.radius(i);
-    const double Re = fluid_.density() * std::hypot(u[0] - v[0], u[1] - v[1], u[2] - v[2]) * d / settings_.mu;
-    SourceItem item{cell, 3.0 * M_PI * settings_.mu * d * dragCorrection(settings_.law, Re),
-                    {u[0], u[1], u[2]}, {J[0] / interval, J[1] / interval, J[2] / interval}};
-    for (int k = 0; k < 3; ++k) lastFluidForce_[k] -= item.D[k];
+    const double w2 = (u[0] - v[0]) * (u[0] - v[0]) + (u[1] - v[1]) * (u[1] - v[1]) + (u[2] - v[2]) * (u[2] - v[2]);
+    const double Re = fluid_.density() * std::sqrt(w2) * d / settings_.mu;
+    const ParticleDrag item{cell, 3.0 * M_PI * settings_.mu * d * dragCorrection(settings_.law, Re), u,
+                            {J[0] * perInterval, J[1] * perInterval, J[2] * perInterval}};
     // with a deposit field, the resistance of immobilised particles is the Darcy term's
     const bool inDeposit = settings_.deposit && dem_.state(i) == IMMOBILISED;
-    if (inDeposit) {
-      for (int k = 0; k < 3; ++k) lastFluidForce_[k] += item.D[k];
-    } else if (settings_.momentumFeedback) {
-      items[owner].push_back(item);
+    if (!inDeposit) {
+      for (int k = 0; k < 3; ++k) lastFluidForce_[k] -= item.meanDrag[k];
+      if (settings_.momentumFeedback) items[owner].push_back(item);
     }
-    if (settings_.deposit && dem_.state(i) == IMMOBILISED) {
+    if (inDeposit) {
       // a deposit across a periodic side fills the cells on the other side too
       const double r = dem_.radius(i);
+      const Vec3 x = dem_.position(i);
       for (const Vec3 &y : dem_.periodicImages(x, r))
         for (int rk : ranksHolding({y[0] - r, y[1] - r, y[2] - r}, {y[0] + r, y[1] + r, y[2] + r}))
           spheres[rk].push_back({{y[0], y[1], y[2]}, r, dem_.tag(i)});
     }
   }
   if (settings_.momentumFeedback) {                 // the same on every rank
-    const std::vector<SourceItem> mine = exchangeWithRanks(comm_, items);
     fluid_.clearMomentumSource();
-    std::vector<ParticleDrag> drag;
-    for (const SourceItem &it : mine)
-      drag.push_back({it.cell, it.beta, {it.u[0], it.u[1], it.u[2]}, {it.D[0], it.D[1], it.D[2]}});
-    addParticleMomentumSource(fluid_, drag);
+    addParticleMomentumSource(fluid_, exchangeWithRanks(comm_, items));
     fluid_.finishMomentumSource();
   }
   std::vector<int> sentBy;
