@@ -67,7 +67,7 @@ def field_file(cls, obj, values, fmt):
     return HEADER.format(cls=cls, obj=obj) + f"{len(values)}\n(\n" + "".join(fmt(v) + "\n" for v in values) + ")\n"
 
 
-def dpmfoam_case(ours_case, target, e, points, velocities, steps_per_radius):
+def dpmfoam_case(ours_case, target, e, points, velocities, steps_per_radius, flow_throughs):
     if target.exists():
         shutil.rmtree(target)
     (target / "constant").mkdir(parents=True)
@@ -141,7 +141,8 @@ cloudFunctions
     # DPMFoam tracks a parcel face to face within a step (no step-over of the wall), so its step
     # is its own: steps_per_radius of a/U, the fluid sampled once per step like ours
     dt = 0.5 * e["fibre_diameter"] / e["U"] / steps_per_radius
-    end = 4 * s / e["U"]
+    # long enough for the slowest parcels, those creeping round the front stagnation point
+    end = flow_throughs * s / e["U"]
     sysd = target / "system"
     (sysd / "controlDict").write_text(HEADER.format(cls="dictionary", obj="controlDict") + f"""
 application DPMFoam; startFrom startTime; startTime 0; stopAt endTime; endTime {end!r}; deltaT {dt!r};
@@ -229,6 +230,8 @@ def main():
     ap.add_argument("--out", default=str(RUNS / f"dpmfoam-{time.strftime('%Y%m%d-%H%M%S')}"))
     ap.add_argument("--set", action="append", default=[])
     ap.add_argument("--dpm-steps-per-radius", type=float, default=50.0, help="DPMFoam time steps per a/U")
+    ap.add_argument("--dpm-flow-throughs", type=float, default=6.0,
+                    help="DPMFoam's run in cell lengths over U (6 settles every parcel; 4 left 6 of 2000 moving at Stk 1)")
     args = ap.parse_args()
     setup(quiet=True)
     out = Path(args.out)
@@ -243,7 +246,7 @@ def main():
         weight = band_flux / (e["U"] * e["fibre_diameter"])
         # DPMFoam parcels of the same size: its stick needs the centre on the wall
         dpm = run_dpmfoam(dpmfoam_case(case, out / f"dpmfoam-{stk}", e, points, start_velocities(case, e, points),
-                                       args.dpm_steps_per_radius))
+                                       args.dpm_steps_per_radius, args.dpm_flow_throughs))
         if dpm["added"] != args.n or dpm["moving_at_end"]:
             raise SystemExit(f"DPMFoam injected {dpm['added']} of {args.n} parcels, {dpm['moving_at_end']} still moving")
         E_dpm = dpm["stuck"] / args.n * weight
