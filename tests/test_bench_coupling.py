@@ -5,7 +5,9 @@ near 1 % solid): coupling time (fluid interpolation set-up, locate, sample, exch
 source, deposit) as a fraction of the coupled run and in ns per particle per coupling, one
 session. The scene is contact-free (no pair style, drag only), the cheapest possible DEM step,
 so the fraction is an upper bound; it is shown for 5, 25 and 50 DEM steps per coupling interval
-(the same interval, 5e-4 s, split finer) and for both fluid interpolations at 1e5 particles.
+(the same interval, 5e-4 s, split finer) and for both fluid interpolations at 1e5 particles. 100
+intervals: the first one, where every particle is new and found by a search instead of a walk
+from its last cell, is then a small part (at 20 intervals it was about 40 % of the coupling time).
 """
 import pytest
 
@@ -20,7 +22,7 @@ def test_coupling_cost_against_particle_count(tmp_path):
     for n, d, steps, interpolation in runs:
         res = run_case("channelParticles", tmp_path / f"n{n}-{steps}-{interpolation}", f"n_particles={n}",
                        f"particle_diameter={d}", f"dem_steps={steps}", f"dem_dt={5e-4 / steps!r}",
-                       f"interpolation={interpolation}")
+                       f"interpolation={interpolation}", "intervals=100")
         rows.append((n, steps, interpolation, res["coupling_time_s"], res["dem_time_s"], res["coupled_run_time_s"],
                      res["coupling_ns_per_particle"]))
     print("\nparticles  DEM steps/coupling  interpolation  coupling[s]  DEM[s]  coupled run[s]  coupling fraction"
