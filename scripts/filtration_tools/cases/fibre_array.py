@@ -306,7 +306,9 @@ def outputs(case, e, t0, stopped):
     # series times are the DEM's (from the start of the coupled phase)
     efficiency = [[t, c / (c + out) if c + out > 0 else 0.0] for t, c, _, out, _, _ in series]
     vtk = write_vtk(case)
-    return {**counts, "particles_accounted": accounted, "stopped": stopped,
+    # contact-solver counts of this run segment (a resumed run counts from its restart)
+    solver = {k: int(dem[k]) for k in ("blow_offs", "bonds_broken")}
+    return {**counts, **solver, "particles_accounted": accounted, "stopped": stopped,
             "clean_pressure_drop_pa": clean_dp, "pressure_drop_pa": dp[-1][1] if dp else clean_dp,
             "pressure_drop_rise": (dp[-1][1] if dp else clean_dp) / clean_dp,
             "pressure_drop_series": dp, "captured_mass_kg": counts["captured"] * mass,
