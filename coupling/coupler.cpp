@@ -68,11 +68,16 @@ std::vector<int> Coupler::ranksHolding(const Vec3 &lo, const Vec3 &hi) const
 std::vector<Coupler::PointSample> Coupler::resolve(const std::vector<PointQuery> &queries, int asked,
                                                   bool auxiliary) const
 {
-  auto sampleAt = [&](const Vec3 &x, long cell) {
-    return PointSample{rank_, cell, fluid_.velocity(cell, x), asked & withPressure ? fluid_.pressure(cell, x) : 0.0,
-                       asked & withStress ? fluid_.stressDivergence(cell, x) : Vec3{0, 0, 0}, fluid_.cellSize(cell),
-                       asked & withDarcy ? fluid_.darcyCoefficient(cell) : 0.0,
-                       asked & withDarcy ? fluid_.deposit(cell) : 0.0};
+  // written field by field in place (a whole record built and copied cost more than the sampling)
+  auto sampleInto = [&](PointSample &s, const Vec3 &x, long cell) {
+    s.rank = rank_;
+    s.cell = cell;
+    s.u = fluid_.velocity(cell, x);
+    s.p = asked & withPressure ? fluid_.pressure(cell, x) : 0.0;
+    s.f = asked & withStress ? fluid_.stressDivergence(cell, x) : Vec3{0, 0, 0};
+    s.cellSize = fluid_.cellSize(cell);
+    s.R = asked & withDarcy ? fluid_.darcyCoefficient(cell) : 0.0;
+    s.phi = asked & withDarcy ? fluid_.deposit(cell) : 0.0;
   };
   std::vector<PointSample> result(queries.size(), PointSample{-1, -1, {0, 0, 0}, 0.0, {0, 0, 0}, 0.0, 0.0, 0.0});
   std::vector<char> settled(queries.size(), 0);     // outside the fluid by a walk that ended at a wall
@@ -90,7 +95,8 @@ std::vector<Coupler::PointSample> Coupler::resolve(const std::vector<PointQuery>
         continue;
       }
       if (cell < 0) continue;
-      const PointSample s = sampleAt(x, cell);
+      PointSample s;
+      sampleInto(s, x, cell);
       replies[from[k]].push_back(
           {wanted[k].slot, cell, {s.u[0], s.u[1], s.u[2]}, s.p, {s.f[0], s.f[1], s.f[2]}, s.cellSize, s.R, s.phi});
     }
@@ -118,7 +124,7 @@ std::vector<Coupler::PointSample> Coupler::resolve(const std::vector<PointQuery>
     }
     Vec3 x = {q.x[0], q.x[1], q.x[2]};
     const long cell = auxiliary ? fluid_.walkAcross(x, q.hint) : fluid_.walk(x, q.hint);
-    if (cell >= 0) result[k] = sampleAt(x, cell);
+    if (cell >= 0) sampleInto(result[k], x, cell);
     settled[k] = auxiliary && cell == FluidField::beyondWall;
   }
   if (nprocs_ > 1) askRanks(requests, false);
@@ -130,7 +136,7 @@ std::vector<Coupler::PointSample> Coupler::resolve(const std::vector<PointQuery>
     const Vec3 raw = {queries[k].x[0], queries[k].x[1], queries[k].x[2]}, x = auxiliary ? dem_.wrapped(raw) : raw;
     const long cell = fluid_.locate(x, queries[k].owner == rank_ ? queries[k].hint : -1);
     if (cell >= 0) {
-      result[k] = sampleAt(x, cell);
+      sampleInto(result[k], x, cell);
       continue;
     }
     for (int r : ranksHolding(x, x))
