@@ -310,6 +310,7 @@ void Coupler::feedback()
   dem_.bindProperties();
   const double perInterval = 1.0 / (settings_.demStepsPerInterval * dem_.timestep());
   lastFluidForce_ = {0, 0, 0};
+  depositChanged_ = false;
   std::vector<std::vector<ParticleDrag>> items(nprocs_);      // sent to the rank owning the cell
   std::vector<std::vector<StuckSphere>> spheres(nprocs_);
   if (settings_.momentumFeedback) items[rank_].reserve(dem_.nLocal());
@@ -360,6 +361,7 @@ void Coupler::feedback()
   MPI_Allreduce(mark, all, 6, MPI_DOUBLE, MPI_SUM, comm_);
   if (std::equal(all, all + 6, depositMark_)) return;
   std::copy(all, all + 6, depositMark_);
+  depositChanged_ = true;
   const double t0 = MPI_Wtime();
   std::vector<Sphere> local;
   for (const StuckSphere &s : stuck) local.push_back({{s.x[0], s.x[1], s.x[2]}, s.r});

@@ -76,6 +76,8 @@ public:
   double depositSeconds() const { return depositSeconds_; }
   //- Force on the fluid from this rank's particles in the last feedback [N]
   const Vec3 &lastFluidForce() const { return lastFluidForce_; }
+  //- the last feedback rebuilt the deposit field (the deposits changed)
+  bool depositChanged() const { return depositChanged_; }
 
 private:
   DemHost &dem_;
@@ -90,6 +92,7 @@ private:
   long intervals_ = 0;
   double flowScale_ = 1.0;
   Vec3 lastFluidForce_ = {0, 0, 0};
+  bool depositChanged_ = false;
   double depositSeconds_ = 0.0;
   // the sphere-cell overlaps of the deposits present at the last rebuild, by (x, y, z, r): held
   // deposits do not move, so a rebuild computes only the new ones (else O(n^2) over a plugging run);

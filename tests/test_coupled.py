@@ -79,6 +79,27 @@ def test_fixed_cloud_raises_channel_pressure_drop_as_brinkman(tmp_path, check, n
 
 @pytest.mark.e2e
 @pytest.mark.validate
+def test_quasi_steady_flow_reaches_brinkman_with_fewer_solves(tmp_path, check):
+    """quasi_steady 1e-6: the flow is solved only while the pressure drop still changes by more than
+    1e-6 per interval or the spheres' force on the fluid moved by more than that. The fixed cloud's
+    force settles with the flow, so the solves stop before the run does. The pressure drop must
+    still be Brinkman's (the same reference and tolerance as the every-interval test), and the run
+    must skip solves (it does nothing otherwise)."""
+    settings, volume = brinkman_cloud(20000, 2.5)
+    res = run_case("channelParticles", tmp_path / "run", *(f"{k}={v}" for k, v in settings.items()),
+                   "quasi_steady=1e-6")
+    mu, U = res["parameters"]["mu"], res["parameters"]["U"]
+    beta = 3 * math.pi * mu * settings["particle_diameter"]
+    dp_ref, kH = references.brinkman_slot(mu, U, 1.0e-3, 1.0e-3, res["particles_in_domain"] * beta / volume)
+    check(f"quasi-steady Brinkman channel dp [Pa], kH {kH:.2f}", dp_ref, res["coupled_pressure_drop_pa"],
+          0.025 * dp_ref)
+    print(f"flow solved in {res['flow_solves']} of {res['flow_intervals']} intervals")
+    assert res["flow_intervals"] == settings["intervals"]
+    assert res["flow_solves"] < res["flow_intervals"], "quasi-steady skipped no solve"
+
+
+@pytest.mark.e2e
+@pytest.mark.validate
 def test_particles_larger_than_the_cells(tmp_path, check):
     """Hard case (plugging issue): particles of 1.2e-4 m in the solved channel, 1.3x the cube root
     of the smallest cell volume and 10x the height of the wall cells (auxiliary points on),

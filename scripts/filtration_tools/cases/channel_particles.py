@@ -29,6 +29,9 @@ PARAMETERS = channel.PARAMETERS + [
     Param("momentum_feedback", "auto", "", "particle drag back to the fluid", choices=("auto", "on", "off")),
     Param("interpolation", "cellGradient", "", "fluid velocity at the particles",
           choices=("cellPoint", "cellGradient", "cellQuadratic")),
+    Param("quasi_steady", 0.0, "1", "solve the flow only while it still changes by more than this (relative "
+          "pressure drop per interval) or when the particles' force on it changed; 0: every interval",
+          lo=0.0, hi=1.0, hi_open=True),
     Param("release_y", -1.0, "1", "release every particle at this height (fraction of H) on the "
           "mid-line x = L/2, z = depth/2 instead of at random in the band; -1: random", lo=-1.0, hi=1.0),
     # the channel walls: reflection by default (the profile check), the fibre model or capture on request
@@ -64,6 +67,7 @@ liggghts
     interpolation        {interpolation};
     momentumFeedback     {feedback};
     deposit              none;
+    quasiSteady          {quasiSteady};
 }}
 """
 
@@ -89,6 +93,7 @@ def execute(e, out_dir, launch):
         + f"dump parts all custom {total_steps} {case / 'particles.dump'} id y vx vy vz\n")
     (case / "constant" / "couplingProperties").write_text(COUPLING.format(
         deck=deck, steps=e["dem_steps"], interpolation=e["interpolation"], feedback=e["momentum_feedback"],
+        quasiSteady=e["quasi_steady"],
         **particle_physics.coupling_parameters(e)))
     t0 = read_pressure_drop(case)[-1][0]
     dt = e["coupling_interval"]
@@ -98,6 +103,9 @@ def execute(e, out_dir, launch):
     log = (case / "log.filtrationFoam.coupled").read_text()
     plan = [l.strip() for l in log.splitlines() if l.strip().startswith(("coupling plan", "auxiliary", "momentum", "deposit field"))]
     times = coupling_times(log)
+    solves = re.search(r"quasi-steady flow: solved in (\d+) of (\d+) intervals", log)
+    if solves:
+        times["flow_solves"], times["flow_intervals"] = int(solves.group(1)), int(solves.group(2))
     coupled_dp = read_pressure_drop(case)
     single = faxen_outputs(case, clean_time, e, channel_out["pressure_drop_pa"]) if e["release_y"] >= 0 else {}
     return {**channel_out, **particle_outputs(case / "particles.dump", e), **single, "coupling_plan": plan, **times,

@@ -72,6 +72,9 @@ PARAMETERS = [
     PARTICLE_CFL,
     Param("flow_iterations", 10, "1", "PIMPLE iterations of the flow per coupling interval (the series' lag "
           "behind the deposits at the end, pressure_drop_lag: 1: -14 %, 3: -0.5 %, 10: -7e-6)", lo=1),
+    Param("quasi_steady", 0.0, "1", "solve the flow only while it still changes by more than this (relative "
+          "pressure drop per interval) or when the deposits or the particles' force on it changed; 0: every "
+          "interval", lo=0.0, hi=1.0, hi_open=True),
     positive("max_transits", 4.0, "1", "longest run, in domain transit times at U"),
     Param("frames", 10, "1", "VTK frames (particles and fields) per domain transit time", lo=1),
     Param("seed", 1, "1", "cloud positions", lo=0),
@@ -217,7 +220,8 @@ def execute(e, out_dir, launch):
              "depositSmoothing": 0.0 if e["darcy"] == "depot" else e["deposit_kernel"] * e["particle_diameter"]}
     parameters = {**solver_parameters(e, s), **darcy, "U": e["U"], "np": launch.np,
                   "decomposition": (launch.np, 1, 1), "coupling": "none", "deck": '"none"',
-                  "demStepsPerFluidStep": 1, **particle_physics.coupling_parameters(e)}
+                  "demStepsPerFluidStep": 1, "quasiSteady": e["quasi_steady"],
+                  **particle_physics.coupling_parameters(e)}
     case = prepare_case("fibreArray", out_dir, parameters)
     (case / "system" / "blockMeshDict").write_text(
         array_block_mesh_dict(cell, e["n_fibres"], e["upstream_length"], CLEAR_LENGTH * s, max(1, e["depth_cells"])))

@@ -95,6 +95,12 @@ Foam::couplingHook::couplingHook
         FatalIOErrorInFunction(dict) << "flow '" << flow << "' unknown; valid: solved, frozen" << exit(FatalIOError);
     }
     frozenFlow_ = flow == "frozen";
+    quasiSteady_ = dict.getOrDefault<scalar>("quasiSteady", 0);
+    if (!(quasiSteady_ >= 0 && quasiSteady_ < 1))
+    {
+        FatalIOErrorInFunction(dict) << "quasiSteady = " << quasiSteady_ << " must lie in [0, 1) (0: solve the "
+            << "flow every interval)" << exit(FatalIOError);
+    }
     stopWhenSettled_ = dict.getOrDefault<bool>("stopWhenSettled", false);
     // a frozen creeping flow raised step by step (coupler.h): the deposits' blow-off
     settings.rampEvery = dict.getOrDefault<label>("rampEvery", 0);
@@ -263,6 +269,11 @@ Foam::couplingHook::~couplingHook()
         Info<< "coupling time: exchange+feedback " << couplingSeconds_ << " s, DEM " << demSeconds_
             << " s, " << 1e9*couplingSeconds_/max(particleCouplings_, 1.0) << " ns per particle per coupling"
             << ", deposit field " << coupler_->depositSeconds() << " s (in exchange+feedback)" << endl;
+        if (quasiSteady_ > 0)
+        {
+            Info<< "quasi-steady flow: solved in " << flowSolves_ << " of " << flowSolves_ + flowSkips_
+                << " intervals (quasiSteady " << quasiSteady_ << ")" << endl;
+        }
     }
     if (dem_ && !report_.empty())
     {
@@ -279,7 +290,7 @@ void Foam::couplingHook::beforeFluidStep()
     if (!coupler_) return;
     using clock = std::chrono::steady_clock;
     const auto t0 = clock::now();
-    fluid_->update(stressDivergence_, darcyLoad_, !frozenFlow_);
+    fluid_->update(stressDivergence_, darcyLoad_, !frozenFlow_ && flowSolved_);
     coupler_->exchange();
     const auto t1 = clock::now();
     coupler_->advance();
@@ -298,4 +309,27 @@ void Foam::couplingHook::beforeFluidStep()
     }
     Info<< "coupling: " << returnReduce(label(dem_->nLocal()), sumOp<label>()) << " particles, "
         << coupler_->removedOutside() << " removed outside the mesh so far" << endl;
+    sourcesChanged_ = sourcesChanged_ || coupler_->depositChanged();
+}
+
+bool Foam::couplingHook::solveFlow()
+{
+    if (frozenFlow_) return false;
+    if (!coupler_ || quasiSteady_ <= 0) return true;
+    // lastFluidForce is summed over the ranks' particles: reduce it so every rank decides alike
+    vector F(coupler_->lastFluidForce()[0], coupler_->lastFluidForce()[1], coupler_->lastFluidForce()[2]);
+    reduce(F, sumOp<vector>());
+    const bool forceMoved = mag(F - forceAtSolve_) > quasiSteady_*max(mag(F), VSMALL);
+    const bool solve = !flowConverged_ || sourcesChanged_ || forceMoved;
+    if (solve) forceAtSolve_ = F;
+    ++(solve ? flowSolves_ : flowSkips_);
+    return solve;
+}
+
+void Foam::couplingHook::afterFluidStep(bool solved, scalar dpChange)
+{
+    flowSolved_ = solved;
+    if (!solved) return;
+    flowConverged_ = dpChange <= quasiSteady_;
+    sourcesChanged_ = false;
 }

@@ -76,6 +76,13 @@ private:
     bool stressDivergence_ = false;      // the pressure force model needs the fluid's stress
     bool darcyLoad_ = false;             // depositLoad darcy: the deposits need the Darcy resistance
     long removedAtRestart_ = 0;
+    // quasiSteady: the flow is solved again only when its sources changed (quasiSteady_ > 0)
+    scalar quasiSteady_ = 0;
+    bool flowSolved_ = true;             // the flow was solved in the last step
+    bool flowConverged_ = false;         // its last solve changed the pressure drop by < quasiSteady_
+    bool sourcesChanged_ = true;         // deposits rebuilt since the last solve
+    vector forceAtSolve_ = Zero;        // the particles' force on the fluid at the last solve
+    label flowSolves_ = 0, flowSkips_ = 0;
 
 public:
     couplingHook
@@ -98,6 +105,15 @@ public:
 
     //- flow frozen: one-way coupling through a steady flow, which is not solved again
     bool frozenFlow() const { return frozenFlow_; }
+
+    //- Solve the flow in this step? Not when frozen; with quasiSteady q > 0 (creeping flow responds
+    //  at once to its sources), only while its last solve still changed the pressure drop by more
+    //  than q (relative), or when the deposits changed, or when the particles' total force on the
+    //  fluid moved by more than q of itself since the last solve (collective: the same on all ranks)
+    bool solveFlow();
+
+    //- After the step: whether the flow was solved and the pressure drop's relative change
+    void afterFluidStep(bool solved, scalar dpChange);
     //- stopWhenSettled and no particle left moving after the last interval
     bool settled() const { return settled_; }
 };

@@ -65,8 +65,10 @@ int main(int argc, char *argv[])
             break;
         }
 
-        // one-way coupling through a steady flow: the flow is not solved again (frozen)
-        while (!coupling.frozenFlow() && pimple.loop())
+        // one-way coupling through a steady flow: the flow is not solved again (frozen); quasi-
+        // steady: only when its sources changed (couplingHook::solveFlow)
+        const bool solveFlow = coupling.solveFlow();
+        while (solveFlow && pimple.loop())
         {
             #include "UEqn.H"
 
@@ -87,8 +89,10 @@ int main(int argc, char *argv[])
         const scalar UsNew = driver.superficialVelocity(U);
         Info<< "pressureDrop = " << dpNew << " Pa, superficial velocity = " << UsNew << " m/s" << endl;
 
+        coupling.afterFluidStep(solveFlow, mag(dpNew - dpOld)/max(mag(dpNew), VSMALL));
         const bool steady =
-            steadyTolerance > 0
+            solveFlow
+         && steadyTolerance > 0
          && runTime.timeIndex() > 2
          && mag(dpNew) + mag(UsNew) > 0
          && mag(dpNew - dpOld) <= steadyTolerance*mag(dpNew)
