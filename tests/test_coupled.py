@@ -7,6 +7,7 @@ import pytest
 from conftest import run_case
 from filtration_tools import references
 from filtration_tools.cases import foam
+from filtration_tools.bench import brinkman_cloud
 from filtration_tools.cases.base import Launch, RunFailed
 
 
@@ -43,16 +44,6 @@ def test_particles_follow_solved_channel_flow_on_two_ranks(tmp_path, check):
     res = run_case("channelParticles", tmp_path / "run", np=2)
     check("max |u_p - u(y)| / u_max, 2 ranks", 0.0, res["max_particle_velocity_error"], 0.01)
     check("particles accounted for, 2 ranks", res["injected"], res["particles_in_domain"], 0)
-
-
-def brinkman_cloud(n, kH, height=1.0e-3, length=1.0e-3):
-    """Settings for a uniform cloud of n fixed Stokes spheres in the channel whose drag density
-    n beta / V gives the Brinkman number kH (k^2 = 3 pi n d / V, references.brinkman_slot)."""
-    volume = length * height * length / 4                     # the channel case's depth is L/4
-    d = kH**2 * volume / (height**2 * 3 * math.pi * n)
-    # rho_p so heavy that tau = rho_p d^2 / (18 mu) is 1e4 x the run: the spheres stay put
-    return {"n_particles": n, "particle_diameter": d, "rho_p": 1e21, "release_band": 1.0,
-            "momentum_feedback": "on", "dem_steps": 1, "dem_dt": 5e-4, "intervals": 300}, volume
 
 
 @pytest.mark.e2e

@@ -1,0 +1,99 @@
+#!/usr/bin/env python3
+"""The cost ratios of issue 14 in one run, one session (the machine is shared: each timing is the
+fastest of its repeats, and each ratio is taken within this run):
+
+    scripts/bench_ratios.py [--out DIR] [--repeats 3] [--full]
+
+  DEM        channelParticles 1e5 particles, 5 DEM steps per coupling: the coupled DEM step over
+             packaged LIGGGHTS moving the same particles (liggghts_input/in.channelNative), 1 and 2
+             ranks                                                          target <= 1.5
+  coupling   ns per particle per coupling and share of the coupled run there target <= 100 ns, 10 %
+  MPI        the same coupled run, 1 rank over 2                             target >= 1.7
+             singleFibre and fibreArray (capture, d_p/d_c 4), 2 ranks over 1 target <= 1.1
+  steady     fibreCell's clean solve, wall time at resolution 32 (64 with --full, target < 20 s)
+  quasi      the Brinkman cloud of channelParticles: fluid time at quasi_steady 1e-6 over every
+             interval, and its pressure drop's relative change                target <= 0.25, 1 %
+Prints a table and writes DIR/ratios.json.
+"""
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from filtration_tools.bench import brinkman_cloud, dem_against_native, run_scene  # noqa: E402
+from filtration_tools.paths import RUNS  # noqa: E402
+from filtration_tools.setup_env import setup  # noqa: E402
+
+N, D, STEPS, INTERVALS = 100000, 4e-6, 5, 100
+# the fixed cloud of the Brinkman tests (tests/test_coupled.py): kH 2.5 in the channel
+BRINKMAN = [f"{k}={v}" for k, v in brinkman_cloud(20000, 2.5)[0].items()]
+
+
+def fastest(repeats, run):
+    return min((run(k) for k in range(repeats)), key=lambda r: r[0])
+
+
+def fluid_time(res):
+    return res["coupled_run_time_s"] - res["coupling_time_s"] - res["dem_time_s"]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--out", default=str(RUNS / f"bench-{time.strftime('%Y%m%d-%H%M%S')}"))
+    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--full", action="store_true", help="also fibreCell at resolution 64 (several minutes)")
+    args = ap.parse_args()
+    setup(quiet=True)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    rows = []
+
+    def row(item, measured, target, met, command):
+        rows.append({"item": item, "measured": measured, "target": target, "met": met, "command": command})
+        verdict = "" if met is None else "met" if met else "NOT met"
+        print(f"{item:58s} {measured:>12s}  target {target:>10s}  {verdict}", flush=True)
+
+    bench = "scripts/filtration test -m bench -s -k dem_step"
+    runs = {}
+    for np in (1, 2):
+        coupled, native, ns, share, run = dem_against_native(out, N, D, STEPS, INTERVALS, np, args.repeats)
+        runs[np] = run
+        row(f"DEM step / packaged LIGGGHTS, {np} rank(s)", f"{coupled / native:.2f}x", "<= 1.5x",
+            coupled / native <= 1.5, bench)
+        if np == 1:
+            row("coupling, ns per particle per coupling (1e5, 5 steps)", f"{ns:.0f} ns", "<= 100 ns", ns <= 100,
+                "scripts/filtration test -m bench -s -k coupling_cost")
+            row("coupling share of the coupled run (1e5, 5 steps)", f"{share:.1%}", "<= 10 %", share <= 0.10,
+                "scripts/filtration test -m bench -s -k coupling_cost")
+    row("channelParticles 1e5: coupled run 1 rank / 2 ranks", f"{runs[1] / runs[2]:.2f}x", ">= 1.7x",
+        runs[1] / runs[2] >= 1.7, bench)
+
+    for case, sets in (("singleFibre", []), ("fibreArray", ["fibre_model=capture", "size_ratio=4"])):
+        wall = {np: fastest(args.repeats, lambda k, np=np: (
+            run_scene(case, out / f"{case}-np{np}-{k}", sets, np)["wall_time_s"],))[0] for np in (1, 2)}
+        row(f"{case}: wall 2 ranks / 1 rank", f"{wall[2] / wall[1]:.2f}x", "<= 1.1x", wall[2] / wall[1] <= 1.1,
+            f"scripts/filtration run {case} --np 2 " + " ".join(f"--set {s}" for s in sets))
+
+    for resolution in (32, 64) if args.full else (32,):
+        res = run_scene("fibreCell", out / f"fibreCell-{resolution}", [f"resolution={resolution}"])
+        target = "< 20 s" if resolution == 64 else "-"
+        row(f"fibreCell resolution {resolution}: clean solve ({res['steps']} steps)", f"{res['wall_time_s']:.1f} s",
+            target, res["wall_time_s"] < 20 if resolution == 64 else None,
+            f"scripts/filtration run fibreCell --set resolution={resolution}")
+
+    every = run_scene("channelParticles", out / "brinkman-every", BRINKMAN)
+    quasi = run_scene("channelParticles", out / "brinkman-quasi", BRINKMAN + ["quasi_steady=1e-6"])
+    ratio = fluid_time(quasi) / fluid_time(every)
+    change = abs(quasi["coupled_pressure_drop_pa"] / every["coupled_pressure_drop_pa"] - 1)
+    row(f"quasi-steady fluid time ({quasi['flow_solves']} of {quasi['flow_intervals']} solved)", f"{ratio:.2f}x",
+        "<= 0.25x", ratio <= 0.25, "scripts/filtration test -k quasi_steady")
+    row("quasi-steady pressure drop against every interval", f"{change:.1e}", "<= 1 %", change <= 0.01,
+        "scripts/filtration test -k quasi_steady")
+    (out / "ratios.json").write_text(json.dumps(rows, indent=2) + "\n")
+    print(f"[bench] {out / 'ratios.json'}")
+
+
+if __name__ == "__main__":
+    main()
