@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 
 from conftest import deck_header, run_deck
-from filtration_tools.meshing.fibre_mat import (EX, FibreMat, check_closed_stl, mesh_fibre_mat, point_segment_distance,
-                                                read_stl_triangles, segment_distance, write_fibre_stl,
-                                                write_liggghts_stl, write_stl)
+from filtration_tools.meshing.fibre_mat import (EX, FibreMat, check_closed_stl, mesh_fibre_mat, read_stl_triangles,
+                                                write_fibre_stl, write_liggghts_stl, write_stl)
+from filtration_tools.meshing.geometry import point_segment_distance, segment_distance
 
 # 8 fibres of 20 um in a 400 x 200 x 200 um box, mat region 100-300 um
 MAT = FibreMat(fibre_diameter=2e-5, n_fibres=8, length=4e-4, width=2e-4, x0=1e-4, x1=3e-4, gap=1e-5, seed=1)

@@ -31,6 +31,8 @@ from pathlib import Path
 
 import numpy as np
 
+from .geometry import point_segment_distance, segment_distance
+
 EX = np.array([1.0, 0.0, 0.0])
 
 
@@ -179,27 +181,6 @@ def side_crossings(centre, axis, width):
         back = max(back, first, key=lambda c: c[0])
         fwd = min(fwd, last, key=lambda c: c[0])
     return back, fwd
-
-
-def segment_distance(p1, q1, p2, q2):
-    """Shortest distance between segments p1-q1 and p2-q2 (Ericson, Real-Time Collision
-    Detection 5.1.9; segments of non-zero length)."""
-    d1, d2, r = q1 - p1, q2 - p2, p1 - p2
-    a, e, b, c, f = d1 @ d1, d2 @ d2, d1 @ d2, d1 @ r, d2 @ r
-    denom = a * e - b * b
-    s = min(max((b * f - c * e) / denom, 0.0), 1.0) if denom > 1e-12 * a * e else 0.0
-    t = (b * s + f) / e
-    if t < 0.0:
-        t, s = 0.0, min(max(-c / a, 0.0), 1.0)
-    elif t > 1.0:
-        t, s = 1.0, min(max((b - c) / a, 0.0), 1.0)
-    return float(np.linalg.norm(p1 + s * d1 - (p2 + t * d2)))
-
-
-def point_segment_distance(p, a, b):
-    ab = b - a
-    t = min(max((p - a) @ ab / (ab @ ab), 0.0), 1.0)
-    return float(np.linalg.norm(p - (a + t * ab)))
 
 
 # ---------------------------------------------------------------- STL
