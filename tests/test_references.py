@@ -73,6 +73,19 @@ def test_square_array_drag_against_sangani_acrivos(check, square_arrays, alpha):
 
 @pytest.mark.unit
 @pytest.mark.parametrize("alpha", [0.05, 0.1])
+def test_square_array_layers_pressure_drop(check, alpha):
+    """n layers in SI units (square_array_exact_pressure_drop: n F / s) against Sangani & Acrivos'
+    dp = 16 alpha mu U L / (K d_f^2) over L = n s, an independent route through the units: within
+    the series' own 5e-4 in K, as above."""
+    mu, U, d, n = 0.05, 1e-3, 2e-5, 3
+    L = n * ref.square_array_cell_side(alpha, d)
+    K = ref.sangani_acrivos_square_factor(alpha)
+    check(f"alpha {alpha}: {n} layers, dp [Pa]", ref.square_array_pressure_drop(alpha, mu, U, L, d),
+          ref.square_array_exact_pressure_drop(alpha, mu, U, d, n), 5e-4 / K, rel=True)
+
+
+@pytest.mark.unit
+@pytest.mark.parametrize("alpha", [0.05, 0.1])
 def test_square_array_converges_in_modes(check, alpha):
     """Spectral convergence: the drag at 8, 12, 16 modes against 24; each step of 4 modes gains
     at least a factor 10, and 16 modes agree with 24 to 1e-7."""

@@ -166,6 +166,16 @@ def davies_pressure_drop(alpha, mu, face_velocity, depth, fibre_diameter):
     return 64.0 * alpha**1.5 * (1.0 + 56.0 * alpha**3) * mu * face_velocity * depth / fibre_diameter**2
 
 
+def schladitz_orientation_density(cos_theta, beta):
+    """Density of u = cos(theta), theta the angle between a fibre and the flow axis, in the one-
+    parameter orientation model of Schladitz, Peters, Reinel-Bitzer, Wiegmann & Ohser, Comput.
+    Mater. Sci. 38 (2006) 56-66 (the anisotropy parameter of GeoDict):
+    f(theta, phi) = beta sin(theta) / (4 pi (1 + (beta^2 - 1) cos^2 theta)^(3/2)), so
+    g(u) = beta / (2 (1 + (beta^2 - 1) u^2)^(3/2)) on [-1, 1]. beta = 1 is isotropic; beta -> inf
+    puts every fibre in the plane across the flow, beta -> 0 along it."""
+    return 0.5 * beta / (1.0 + (beta * beta - 1.0) * cos_theta * cos_theta) ** 1.5
+
+
 def square_array_cell_side(alpha, fibre_diameter):
     """Side s of the square unit cell holding one fibre at solid fraction alpha: pi d^2/4 = alpha s^2."""
     return fibre_diameter * math.sqrt(math.pi / (4.0 * alpha))
@@ -180,6 +190,13 @@ def sangani_acrivos_square_factor(alpha):
 def square_array_pressure_drop(alpha, mu, face_velocity, depth, fibre_diameter):
     """Pressure drop of a square fibre array: dp/L = F/s^2 = 16 alpha mu U/(K d_f^2)."""
     return 16.0 * alpha * mu * face_velocity * depth / (sangani_acrivos_square_factor(alpha) * fibre_diameter**2)
+
+
+def square_array_exact_pressure_drop(alpha, mu, face_velocity, fibre_diameter, n_layers=1):
+    """n layers of the square array, exact (SquareArrayFlow's boundary collocation): each cell of
+    side s carries the drag per length F = 4 pi mu U C_1, so dp = n F / s."""
+    side = square_array_cell_side(alpha, fibre_diameter)
+    return n_layers * 4.0 * math.pi * mu * face_velocity * SquareArrayFlow(alpha).drag_factor() / side
 
 
 # --- single-fibre capture in the Kuwabara cell --------------------------------------
