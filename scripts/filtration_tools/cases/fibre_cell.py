@@ -5,13 +5,11 @@ The square array differs from the Kuwabara circular cell by about 1 % in drag at
 its own dilute-series drag (Sangani & Acrivos 1982) is reported as square_array_pressure_drop_pa.
 """
 from .. import references
-from ..meshing.fibre_cell import FibreCell, block_mesh_dict
+from ..meshing.fibre_cell import NON_ORTHOGONAL_CORRECTORS as NON_ORTHOGONAL, FibreCell, block_mesh_dict
 from ..params import Param, UsageError, positive
 from .base import Case
 from .flow_common import FLUID, SOLVER, flow_outputs, solver_parameters
 from .foam import prepare_case, read_pressure_drop, run_app, run_solver
-
-NON_ORTHOGONAL = 1   # the O-grid is up to ~45 degrees non-orthogonal near the cell corners
 
 PARAMETERS = [
     Param("alpha", 0.05, "1", "fibre solid fraction", lo=0.0, hi=0.6, lo_open=True),

@@ -10,6 +10,8 @@ direction x), top/bottom (symmetryPlane), frontAndBack (empty: 2D).
 import math
 from dataclasses import dataclass
 
+NON_ORTHOGONAL_CORRECTORS = 1   # the O-grid is up to ~45 degrees non-orthogonal near the cell corners
+
 
 @dataclass(frozen=True)
 class FibreCell:
@@ -154,25 +156,32 @@ def block_mesh_dict(cell: FibreCell):
                       "bottom": "type symmetryPlane", "frontAndBack": "type empty"})
 
 
-def array_block_mesh_dict(cell: FibreCell, n_fibres, upstream, downstream, cells_z=1):
-    """A row of n_fibres fibre cells along the flow (x), fibre k at (k s, 0), between a clear
-    upstream block of length `upstream` and a downstream block of length `downstream`.
-    Patches: fibre (wall), inlet, outlet, top/bottom (cyclic: an infinite array across y),
-    frontAndBack (empty) or, with cells_z > 1 cells across the depth, back/front (cyclic: 3D,
-    periodic in z). The clear blocks' cells are as long as the cell side's arc spacing."""
+def array_block_mesh_dict(cell: FibreCell, n_fibres, upstream, downstream, cells_z=1, n_rows=1, y0=0.0):
+    """n_rows rows of n_fibres fibre cells along the flow (x), fibre (k, j) at (k s, y0 + j s),
+    between a clear upstream block of length `upstream` and a downstream block of length
+    `downstream` (one per row, so that their faces match the cells'). Patches: fibre (wall),
+    inlet, outlet, top/bottom (cyclic: an infinite array across y), frontAndBack (empty) or,
+    with cells_z > 1 cells across the depth, back/front (cyclic: 3D, periodic in z). The clear
+    blocks' cells are as long as the cell side's arc spacing."""
     check_alpha(cell.alpha)
     s, h = cell.side, 0.5 * cell.side
     mesh = BlockMesh(cell.depth, cells_z)
-    for k in range(n_fibres):
-        mesh.o_grid(cell, k * s, 0.0, "fibre", (None, "top", None, "bottom"))
     spacing = s / cell.cells_arc
     x_in, x_out = -h - upstream, (n_fibres - 0.5) * s + downstream
-    for x0, x1 in ((x_in, -h), ((n_fibres - 0.5) * s, x_out)):
-        mesh.hex([(x0, -h), (x1, -h), (x1, h), (x0, h)], (max(1, round((x1 - x0) / spacing)), cell.cells_arc))
-        mesh.side("top", (x1, h), (x0, h))
-        mesh.side("bottom", (x0, -h), (x1, -h))
-    mesh.side("inlet", (x_in, h), (x_in, -h))
-    mesh.side("outlet", (x_out, -h), (x_out, h))
+    for j in range(n_rows):
+        yc = y0 + j * s
+        top, bottom = ("top" if j == n_rows - 1 else None), ("bottom" if j == 0 else None)
+        for k in range(n_fibres):
+            mesh.o_grid(cell, k * s, yc, "fibre", (None, top, None, bottom))
+        for x0, x1 in ((x_in, -h), ((n_fibres - 0.5) * s, x_out)):
+            mesh.hex([(x0, yc - h), (x1, yc - h), (x1, yc + h), (x0, yc + h)],
+                     (max(1, round((x1 - x0) / spacing)), cell.cells_arc))
+            if top:
+                mesh.side("top", (x1, yc + h), (x0, yc + h))
+            if bottom:
+                mesh.side("bottom", (x0, yc - h), (x1, yc - h))
+        mesh.side("inlet", (x_in, yc + h), (x_in, yc - h))
+        mesh.side("outlet", (x_out, yc - h), (x_out, yc + h))
     return mesh.text(f"// {n_fibres} fibres, alpha {cell.alpha:g}, fibre diameter {cell.fibre_diameter:g} m, "
                      f"spacing {s:.9g} m", {
                          "fibre": "type wall", "inlet": "type patch", "outlet": "type patch",
