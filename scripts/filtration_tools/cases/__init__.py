@@ -10,11 +10,12 @@ from .deposit_layer import CASE as DEPOSIT_LAYER
 from .fibre_array import CASE as FIBRE_ARRAY
 from .fibre_cell import CASE as FIBRE_CELL
 from .fibre_mat import CASE as FIBRE_MAT
+from .filter_medium import CASE as FILTER_MEDIUM
 from .single_fibre import CASE as SINGLE_FIBRE
 from .sphere_bed import CASE as SPHERE_BED
 
 CASES = {c.name: c for c in (AGGLOMERATION, BLOW_OFF, CHANNEL, CHANNEL_FIBRE, CHANNEL_PARTICLES, DARCY_BLOCK, DEPOSIT_LAYER, FIBRE_ARRAY, FIBRE_CELL, FIBRE_MAT,
-                                     SINGLE_FIBRE, SPHERE_BED)}
+                                     FILTER_MEDIUM, SINGLE_FIBRE, SPHERE_BED)}
 
 
 def get(name):
