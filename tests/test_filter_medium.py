@@ -34,8 +34,9 @@ def test_square_layers_clean_pressure_drop(tmp_path, check, alpha):
 @pytest.mark.validate
 def test_square_layer_drop_without_end_effects(tmp_path, check):
     """The drop per interior layer, (dp(6) - dp(2)) / 4, which the end effects cancel from, against
-    the exact cell within 1 %: the O-grid's resolution changes it by 0.04 % from 16 to 32 cells,
-    but it stays +0.5 % above the exact cell at both (cause open, README filterMedium)."""
+    the exact cell within 1 %. Measured +0.51 % at the defaults (resolution 16), +0.47 % at 32 and
+    +1.05 % with a 0.02 a wall cell: it does not converge to the exact cell, so the 1 % is a bound
+    on an unexplained deviation, not a derived tolerance (cause open, README filterMedium)."""
     runs = {n: run_case("filterMedium", tmp_path / f"n{n}", f"n_layers={n}") for n in (2, 6)}
     dp = {n: r["clean_pressure_drop_pa"] for n, r in runs.items()}
     p = runs[2]["parameters"]
