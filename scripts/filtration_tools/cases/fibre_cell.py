@@ -17,21 +17,22 @@ PARAMETERS = [
     positive("U", 1.0e-3, "m/s", "face (superficial) velocity"),
     *FLUID,
     # 16: dp within 0.12 % of resolution 64 at 1/150 of its wall time (README, fibreCell table)
-    Param("resolution", 16, "1", "cells along each quarter of the fibre and radially", lo=4),
+    Param("resolution", 16, "1", "cells along each quarter of the fibre, and radially at least (more where "
+          "their growth would exceed 1.1 per cell)", lo=4),
     *SOLVER,
 ]
 
 
 def mesh(e):
     return FibreCell(e["alpha"], e["fibre_diameter"], e["resolution"], e["resolution"],
-                     depth=e["fibre_diameter"] / 4)
+                     depth=e["fibre_diameter"] / 4).with_growth()
 
 
 def derive(v):
     e = dict(v)
     cell = mesh(v)
     e.update(cell_side=cell.side, radial_grading=cell.radial_grading(),
-             cells=4 * v["resolution"] ** 2, **solver_parameters(v, cell.side, NON_ORTHOGONAL))
+             cells=4 * v["resolution"] * cell.cells_radial, **solver_parameters(v, cell.side, NON_ORTHOGONAL))
     return e
 
 

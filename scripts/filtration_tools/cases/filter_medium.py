@@ -29,8 +29,8 @@ PARAMETERS = [
     positive("fibre_diameter", 2.0e-5, "m", "fibre diameter d_f"),
     positive("U", 1.0e-3, "m/s", "face (superficial) velocity"),
     *FLUID,
-    Param("resolution", 16, "1", "cells along each quarter of a fibre and radially (fibreCell: 16 is within "
-          "0.25 % of 32)", lo=4),
+    Param("resolution", 16, "1", "cells along each quarter of a fibre, and radially at least (more where their "
+          "growth would exceed 1.1 per cell), as in fibreCell", lo=4),
     positive("clear_length", 1.0, "1", "clear inlet and outlet regions, each, in fibre spacings s"),
     *SOLVER,
 ]
@@ -38,7 +38,7 @@ PARAMETERS = [
 
 def cell(e):
     return FibreCell(e["alpha"], e["fibre_diameter"], e["resolution"], e["resolution"],
-                     depth=e["fibre_diameter"] / 4)
+                     depth=e["fibre_diameter"] / 4).with_growth()
 
 
 def derive(v):
@@ -46,7 +46,7 @@ def derive(v):
     c = cell(v)
     clear_cells = 2 * round(v["clear_length"] * v["resolution"])
     e.update(spacing=c.side, thickness=v["n_layers"] * c.side, width=v["n_across"] * c.side,
-             cells=v["n_across"] * (4 * v["resolution"] ** 2 * v["n_layers"] + clear_cells * v["resolution"]),
+             cells=v["n_across"] * (4 * v["resolution"] * c.cells_radial * v["n_layers"] + clear_cells * v["resolution"]),
              **solver_parameters(v, c.side, NON_ORTHOGONAL_CORRECTORS))
     return e
 

@@ -8,9 +8,12 @@ about as long radially as along the arc. Patches: fibre (wall), left/right (cycl
 direction x), top/bottom (symmetryPlane), frontAndBack (empty: 2D).
 """
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 NON_ORTHOGONAL_CORRECTORS = 1   # the O-grid is up to ~45 degrees non-orthogonal near the cell corners
+# radial growth per cell at most: at alpha 0.01 (grading 18 over 16 cells, 1.21 per cell) the
+# square-array drag is -1.4 % at resolution 16, with 1.1 (26 cells) -0.3 % (docs/filter_medium.md)
+RADIAL_GROWTH = 1.1
 
 
 @dataclass(frozen=True)
@@ -48,6 +51,10 @@ class FibreCell:
         # first (r^n - 1)/(r - 1) = length at r = max_ratio
         n = math.ceil(math.log(1.0 + length * (max_ratio - 1.0) / first) / math.log(max_ratio))
         return max(self.cells_radial, n)
+
+    def with_growth(self, max_ratio=RADIAL_GROWTH):
+        """This cell with as many radial cells as keep their growth at most max_ratio per cell."""
+        return replace(self, cells_radial=self.radial_cells_for(max_ratio))
 
     def radial_grading(self):
         """Last-to-first radial cell ratio making the first cell wall_cell long (default: as long
