@@ -6,9 +6,9 @@ from conftest import run_case, run_launcher
 from filtration_tools import references
 
 # The issue's acceptance: n layers within 2 % of n exact square-array cells. Measured (README,
-# filterMedium): +1.2 % (alpha 0.05) and +1.3 % (0.2) at n = 4, of which the end effect (the first
-# and last fibres see the clear flow, not the array's) is dp(n) - n dp_cell = 0.26 Pa, 2.7 % of a
-# cell, and the rest is the O-grid's per-layer drop, +0.5 % above the exact cell.
+# filterMedium): +0.57 % (alpha 0.05) and +1.10 % (0.2) at n = 4, of which the end effect (the first
+# and last fibres see the clear flow, not the array's) is dp(n) - n dp_layer = 0.30 Pa, 3.1 % of a
+# cell, and the rest the O-grid's per-layer drop, -0.19 % from the exact cell.
 TOLERANCE = 0.02
 
 
@@ -34,9 +34,9 @@ def test_square_layers_clean_pressure_drop(tmp_path, check, alpha):
 @pytest.mark.validate
 def test_square_layer_drop_without_end_effects(tmp_path, check):
     """The drop per interior layer, (dp(6) - dp(2)) / 4, which the end effects cancel from, against
-    the exact cell within 1 %. Measured +0.51 % at the defaults (resolution 16), +0.47 % at 32 and
-    +1.05 % with a 0.02 a wall cell: it does not converge to the exact cell, so the 1 % is a bound
-    on an unexplained deviation, not a derived tolerance (cause open, README filterMedium)."""
+    the exact cell within 1 %: measured -0.19 % at the defaults; the O-grid converges to the exact
+    cell (-0.25 % / +0.006 % at resolution 16 / 32 with 16 radial cells, README fibreCell), so
+    1 % is 4x the default's discretisation error."""
     runs = {n: run_case("filterMedium", tmp_path / f"n{n}", f"n_layers={n}") for n in (2, 6)}
     dp = {n: r["clean_pressure_drop_pa"] for n, r in runs.items()}
     p = runs[2]["parameters"]

@@ -78,12 +78,12 @@ SOLVED_INERTIAL = [(R, stk) for R in (0.01, 0.1) for stk in (0.5, 1.0, 2.0)]
 def test_inertial_capture_in_solved_square_cell(tmp_path, check, R, stk):
     """alpha 0.1, defaults, against the exact square array's trajectories
     (SquareArrayFlow.inertial_efficiency: release on the upstream face by flux with the fluid
-    velocity, the exact drag update): the issue's 3 % plus the release quantisation. Stk 1 and 2
-    meet it (+2.3 / +1.4 %, -2.2 / -1.8 % at R 0.01 / 0.1); Stk 0.5 is +7.7 % (R 0.01, where E is
-    6e-4) and +4.5 % (R 0.1), neither moved by the mesh (resolution 16 / 24 / 32) nor the step
-    (200 per a/U), so those are expected failures printing the number; closing them is issue 14.
-    Beside it a check that cannot be waived: within 10 % (twice the largest miss measured), so a
-    regression shows."""
+    velocity, the exact drag update): the issue's 3 % plus the release quantisation. Measured at
+    R 0.01 / 0.1: Stk 0.5 -1.2 / -0.8 %, Stk 1 -1.8 / -1.9 % meet it; Stk 2 -4.5 / -4.0 % does not
+    (expected failures printing the number; closing them is issue 14). Before the viscous-term
+    change (README, fibreCell) Stk 0.5 was +7.7 / +4.5 % and Stk 2 -2.2 / -1.8 %. Beside it a
+    check that cannot be waived: within 10 % (twice the largest miss measured), so a regression
+    shows."""
     alpha = 0.1
     exact = square_array(alpha).inertial_efficiency(R, stk)
     res = run_single_fibre(tmp_path, "solved", alpha, R, stk, 1.2 * exact)

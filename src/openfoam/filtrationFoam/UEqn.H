@@ -1,4 +1,7 @@
-// Momentum: ddt(U) + div(phi U) - div(nu_eff grad U) + (R_darcy + Ksp) U = -grad p + g_p e + F + fvOptions
+// Momentum: ddt(U) + div(phi U) - div(nu grad U) + (R_darcy + Ksp) U = -grad p + g_p e + F + fvOptions
+// The viscous term is the Laplacian alone: at constant nu, div(nu (grad U)^T) = grad(nu div U) = 0.
+// divDevReff's explicit form of that term carries the cell gradient's error (square-array drag
+// +0.5 % on the O-grid, not converging with resolution; docs/filter_medium.md).
 MRF.correctBoundaryVelocity(U);
 
 const volScalarField resistance(darcy.R(rho, laminarTransport.nu()) + particleKsp);
@@ -7,7 +10,7 @@ tmp<fvVectorMatrix> tUEqn
 (
     fvm::ddt(U) + fvm::div(phi, U)
   + MRF.DDt(U)
-  + turbulence->divDevReff(U)
+  - fvm::laplacian(turbulence->nuEff(), U)
   + fvm::Sp(resistance, U)
  ==
     driver.force() + particleForce + fvOptions(U)

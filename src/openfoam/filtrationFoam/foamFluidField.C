@@ -135,8 +135,7 @@ Foam::tmp<Foam::volVectorField> Foam::foamFluidField::undisturbedStress() const
     // the solver's momentum terms (UEqn.H, pEqn.H) but inertia, Darcy and particle resistance
     const volScalarField resistance(darcy_.R(dimensionedScalar("rho", dimDensity, rho_), nuField()) + Ksp_);
     const volScalarField A(resistance + nu_/sqr(cellSizeField()));
-    return fvc::laplacian(nu_, U_) + fvc::div(nu_*dev2(T(fvc::grad(U_))), "div((nuEff*dev2(T(grad(U)))))")
-        - seriesPressureGradient(p_, resistance, A) + driver_.force();
+    return fvc::laplacian(nu_, U_) - seriesPressureGradient(p_, resistance, A) + driver_.force();
 }
 
 Foam::tmp<Foam::volScalarField> Foam::foamFluidField::nuField() const

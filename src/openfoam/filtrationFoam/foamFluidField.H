@@ -24,8 +24,8 @@ Description
     field. Particles are located by a face walk from their last cell, else by the mesh's cell octree.
 
     The stress divergence -grad p + mu lap u - G of the pressure force model undisturbedStress
-    (coupling/core/pressure_force.h) is the solver's own discretisation: the viscous term of
-    divDevReff, the face-consistent pressure gradient of pEqn.H (seriesPressureGradient with
+    (coupling/core/pressure_force.h) is the solver's own discretisation: the viscous term
+    nu lap U of UEqn.H, the face-consistent pressure gradient of pEqn.H (seriesPressureGradient with
     the Darcy and particle resistance the last solve used) and the flow driver's g_p, per cell.
     G = -rho g_p e is the flowDriver's mean gradient.
 
