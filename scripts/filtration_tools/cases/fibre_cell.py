@@ -5,7 +5,7 @@ The square array differs from the Kuwabara circular cell by about 1 % in drag at
 its own dilute-series drag (Sangani & Acrivos 1982) is reported as square_array_pressure_drop_pa.
 """
 from .. import references
-from ..meshing.fibre_cell import NON_ORTHOGONAL_CORRECTORS as NON_ORTHOGONAL, FibreCell, block_mesh_dict
+from ..meshing.fibre_cell import NON_ORTHOGONAL_CORRECTORS as NON_ORTHOGONAL, block_mesh_dict, flow_cell
 from ..params import Param, UsageError, positive
 from .base import Case
 from .flow_common import FLUID, SOLVER, flow_outputs, solver_parameters
@@ -24,8 +24,7 @@ PARAMETERS = [
 
 
 def mesh(e):
-    return FibreCell(e["alpha"], e["fibre_diameter"], e["resolution"], e["resolution"],
-                     depth=e["fibre_diameter"] / 4).with_growth()
+    return flow_cell(e["alpha"], e["fibre_diameter"], e["resolution"])
 
 
 def derive(v):

@@ -13,7 +13,7 @@ Random media (FibreMedium) are generated and checked (tests/test_medium.py) but 
 their 3D mesh is the next step of this scene (docs/filter_medium.md).
 """
 from .. import references
-from ..meshing.fibre_cell import NON_ORTHOGONAL_CORRECTORS, FibreCell, array_block_mesh_dict
+from ..meshing.fibre_cell import NON_ORTHOGONAL_CORRECTORS, array_block_mesh_dict, flow_cell
 from ..meshing.medium import square_array_medium
 from ..params import Param, positive
 from .base import Case
@@ -37,8 +37,7 @@ PARAMETERS = [
 
 
 def cell(e):
-    return FibreCell(e["alpha"], e["fibre_diameter"], e["resolution"], e["resolution"],
-                     depth=e["fibre_diameter"] / 4).with_growth()
+    return flow_cell(e["alpha"], e["fibre_diameter"], e["resolution"])
 
 
 def derive(v):

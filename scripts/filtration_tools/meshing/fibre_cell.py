@@ -75,6 +75,13 @@ class FibreCell:
         return math.sqrt(lo * hi)
 
 
+def flow_cell(alpha, fibre_diameter, resolution):
+    """The 2D cell of the flow scenes (fibreCell, filterMedium): `resolution` cells per quarter arc
+    and at least as many radially (more where the growth would exceed RADIAL_GROWTH), one empty
+    cell d_f/4 deep."""
+    return FibreCell(alpha, fibre_diameter, resolution, resolution, depth=fibre_diameter / 4).with_growth()
+
+
 class BlockMesh:
     """blockMeshDict pieces: vertices shared by position (so adjacent blocks join into one mesh),
     hex blocks, arc edges and patch faces, all extruded from z = 0 to z = depth."""
