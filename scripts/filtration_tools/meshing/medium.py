@@ -146,8 +146,7 @@ class Medium:
         out = np.zeros(len(points), bool)
         for lo in range(0, len(points), chunk):
             p = points[lo:lo + chunk, None, :]
-            offset = p - mid[None]
-            offset[..., 1:] -= self.width * np.round(offset[..., 1:] / self.width)
+            offset = minimum_image(p - mid[None], self.width)
             d = point_segment_distances(offset, (a - mid)[None], (b - mid)[None])
             out[lo:lo + chunk] = np.any(d <= radius[None], axis=1)
         return out
@@ -179,6 +178,12 @@ class Medium:
         with open(path, "w") as f:
             f.write("\n".join(lines) + "\n")
         return path
+
+
+def minimum_image(offset, width):
+    """Offsets (..., 3) with y, z shifted by whole periods W into [-W/2, W/2] (in place)."""
+    offset[..., 1:] -= width * np.round(offset[..., 1:] / width)
+    return offset
 
 
 def axis_pieces(starts, ends, width):
@@ -304,8 +309,7 @@ def _close_pairs(width, gap, a, b, ra, c, d, rc, mask=None):
     """Index pairs (i, j) of pieces a-b (radii ra) and c-d (radii rc) whose surfaces at their
     nearest periodic image are closer than gap; mask (optional, boolean i x j) limits the pairs."""
     mid_ab, mid_cd = 0.5 * (a + b), 0.5 * (c + d)
-    offset = mid_ab[:, None, :] - mid_cd[None, :, :]
-    offset[..., 1:] -= width * np.round(offset[..., 1:] / width)                  # minimum image
+    offset = minimum_image(mid_ab[:, None, :] - mid_cd[None, :, :], width)
     # only pairs whose bounding spheres (midpoint, half length + radius + gap) meet can be close
     reach = (0.5 * np.linalg.norm(b - a, axis=1)[:, None] + 0.5 * np.linalg.norm(d - c, axis=1)[None, :]
              + ra[:, None] + rc[None, :] + gap)
