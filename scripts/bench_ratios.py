@@ -2,7 +2,7 @@
 """The cost ratios of issue 14 in one run, one session (the machine is shared: each timing is the
 fastest of its repeats, and each ratio is taken within this run):
 
-    scripts/bench_ratios.py [--out DIR] [--repeats 3] [--full]
+    scripts/bench_ratios.py [--out DIR] [--repeats 3]
 
   DEM        channelParticles 1e5 particles, 5 DEM steps per coupling: the coupled DEM step over
              packaged LIGGGHTS moving the same particles (liggghts_input/in.channelNative), 1 and 2
@@ -10,7 +10,7 @@ fastest of its repeats, and each ratio is taken within this run):
   coupling   ns per particle per coupling and share of the coupled run there target <= 100 ns, 10 %
   MPI        the same coupled run, 1 rank over 2                             target >= 1.7
              singleFibre and fibreArray (capture, d_p/d_c 4), 2 ranks over 1 target <= 1.1
-  steady     fibreCell's clean solve, wall time at resolution 32 (64 with --full, target < 20 s)
+  steady     fibreCell's clean solve, wall time at resolution 32 and 64      target 64: < 20 s
   quasi      the Brinkman cloud of channelParticles: fluid time at quasi_steady 1e-6 over every
              interval, and its pressure drop's relative change                target <= 0.25, 1 %
 Prints a table and writes DIR/ratios.json.
@@ -43,7 +43,6 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--out", default=str(RUNS / f"bench-{time.strftime('%Y%m%d-%H%M%S')}"))
     ap.add_argument("--repeats", type=int, default=3)
-    ap.add_argument("--full", action="store_true", help="also fibreCell at resolution 64 (several minutes)")
     args = ap.parse_args()
     setup(quiet=True)
     out = Path(args.out)
@@ -76,7 +75,7 @@ def main():
         row(f"{case}: wall 2 ranks / 1 rank", f"{wall[2] / wall[1]:.2f}x", "<= 1.1x", wall[2] / wall[1] <= 1.1,
             f"scripts/filtration run {case} --np 2 " + " ".join(f"--set {s}" for s in sets))
 
-    for resolution in (32, 64) if args.full else (32,):
+    for resolution in (32, 64):
         res = run_scene("fibreCell", out / f"fibreCell-{resolution}", [f"resolution={resolution}"])
         target = "< 20 s" if resolution == 64 else "-"
         row(f"fibreCell resolution {resolution}: clean solve ({res['steps']} steps)", f"{res['wall_time_s']:.1f} s",

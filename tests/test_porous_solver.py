@@ -102,21 +102,25 @@ def test_fibre_cell_kuwabara(tmp_path, check, alpha):
 
 
 @pytest.mark.e2e
-@pytest.mark.long
+@pytest.mark.validate
 def test_fibre_cell_resolution_convergence(tmp_path, check):
-    """Three resolutions: the pressure drop is mesh-independent to 0.5 % (the spread of the
-    three) and the finest is within 2 % of Kuwabara. Prints the convergence table."""
+    """Resolution 16, 32, 64 (the steady solve Anderson-accelerated: about 20 s for the three)
+    converge to the exact square array (boundary collocation, references.SquareArrayFlow): the
+    finest within its own last change |dp64 - dp32|, a bound on the remaining error for any
+    convergence order >= 1, and the error at 32 below that at 16. Prints the table."""
     rows = []
     for r in (16, 32, 64):
         res = run_case("fibreCell", tmp_path / f"r{r}", f"resolution={r}")
-        rows.append((r, res["parameters"]["cells"], res["pressure_drop_pa"], res["pressure_drop_error"],
-                     res["steps"], res["wall_time_s"]))
-    print("\nresolution  cells  dp[Pa]  error vs Kuwabara  steps  wall[s]")
+        p = res["parameters"]
+        exact = references.square_array_exact_pressure_drop(p["alpha"], p["mu"], p["U"], p["fibre_diameter"])
+        rows.append((r, p["cells"], res["pressure_drop_pa"], res["pressure_drop_pa"] / exact - 1,
+                     res["steps"], res["wall_time_s"], exact))
+    print("\nresolution  cells  dp[Pa]  error vs exact square array  steps  wall[s]")
     for r in rows:
         print(f"{r[0]:10d} {r[1]:6d} {r[2]:.6g} {r[3]:+.4%} {r[4]:6d} {r[5]:.1f}")
-    dps = [r[2] for r in rows]
-    check("spread of dp over resolutions (relative)", 0.0, (max(dps) - min(dps)) / dps[-1], 5e-3)
-    check("finest-resolution dp vs Kuwabara", 0.0, rows[2][3], 0.02)
+    exact = rows[0][6]
+    check("resolution 64 dp vs exact square array [Pa]", exact, rows[2][2], abs(rows[2][2] - rows[1][2]))
+    check("|error| at 32 below |error| at 16 (1: yes)", 1, int(abs(rows[1][3]) < abs(rows[0][3])), 0)
 
 
 @pytest.mark.e2e

@@ -30,7 +30,7 @@ from ..params import Param, UsageError, positive
 from .base import Case, RunFailed
 from . import particle_physics
 from .coupled_timing import PARTICLE_CFL, clean_flow_rates, coupling_timing
-from .flow_common import FLUID, solver_parameters
+from .flow_common import ACCELERATION, FLUID, solver_parameters
 from .foam import (coupling_times, latest_time, prepare_case, read_parameters, read_pressure_drop, run_app, run_solver,
                    set_parameters)
 
@@ -86,6 +86,7 @@ PARAMETERS = [
     Param("max_steps", 3000, "1", "clean-flow solve: pseudo-time steps at most", lo=1),
     Param("steady_tolerance", 1e-7, "1", "clean-flow solve: steady when dp changes less per step", lo=0.0),
     positive("dt_viscous", 10.0, "1", "clean-flow solve: time step in viscous times s^2/nu"),
+    *ACCELERATION,
 ]
 
 CLEAR_LENGTH = 1.0        # downstream block and the gap before the cloud, in spacings

@@ -51,7 +51,7 @@ from . import particle_physics
 from .base import Case, RunFailed
 from .fibre_array import DEPOSIT, cloud, coupled_solution, fix_purge, outputs, write_plugging_deck
 from .coupled_timing import PARTICLE_CFL, clean_flow_rates, coupling_timing
-from .flow_common import FLUID, solver_parameters
+from .flow_common import ACCELERATION, FLUID, solver_parameters
 from .foam import latest_time, prepare_case, read_pressure_drop, run_app, run_solver, set_parameters
 
 PARAMETERS = [
@@ -88,6 +88,7 @@ PARAMETERS = [
     Param("max_steps", 2000, "1", "clean-flow solve: pseudo-time steps at most", lo=1),
     Param("steady_tolerance", 1e-6, "1", "clean-flow solve: steady when dp changes less per step", lo=0.0),
     positive("dt_viscous", 10.0, "1", "clean-flow solve: time step in viscous times W^2/nu"),
+    *ACCELERATION,
 ]
 
 # snapped cells are up to ~40 degrees non-orthogonal, but the flow is iterated to steady in pseudo

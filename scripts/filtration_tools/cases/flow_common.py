@@ -5,11 +5,18 @@ FLUID = [
     positive("mu", 0.05, "Pa s", "dynamic viscosity (a light oil)"),
     positive("rho_f", 850.0, "kg/m^3", "fluid density"),
 ]
+# a steady solve (steadyTolerance > 0, no coupling) is Anderson-accelerated
+ACCELERATION = [
+    Param("steady_acceleration", "anderson", "", "acceleration of a steady solve (src/openfoam/filtrationFoam/"
+          "steadyAcceleration.H; none: the relaxed pseudo-transient iteration alone)", choices=("anderson", "none")),
+    Param("acceleration_depth", 20, "1", "steps the Anderson acceleration combines", lo=1),
+]
 SOLVER = [
     Param("max_steps", 5000, "1", "pseudo-time steps at most; the run stops earlier once steady", lo=1),
     Param("steady_tolerance", 1e-10, "1", "steady when dp and U_s change by less than this per step",
           lo=0.0),
     positive("dt_viscous", 10.0, "1", "time step in viscous times L^2/nu of the scene's length L"),
+    *ACCELERATION,
 ]
 
 
@@ -19,7 +26,8 @@ def solver_parameters(e, length, non_orthogonal_correctors=0):
     dt = e["dt_viscous"] * length**2 / nu
     return {"nu": nu, "rho": e["rho_f"], "deltaT": dt, "endTime": dt * e["max_steps"], "startFrom": "startTime",
             "writeInterval": e["max_steps"], "steadyTolerance": e["steady_tolerance"],
-            "nNonOrthogonalCorrectors": non_orthogonal_correctors}
+            "nNonOrthogonalCorrectors": non_orthogonal_correctors,
+            "steadyAcceleration": e["steady_acceleration"], "accelerationDepth": e["acceleration_depth"]}
 
 
 def flow_outputs(rows, reference_dp):

@@ -28,6 +28,7 @@ Description
 #include "pressureDrop.H"
 #include "couplingHook.H"
 #include "seriesPressureGradient.H"
+#include "steadyAcceleration.H"
 
 int main(int argc, char *argv[])
 {
@@ -46,6 +47,11 @@ int main(int argc, char *argv[])
 
     // Optional: end the run when the pressure drop changes by less than this per step (relative)
     const scalar steadyTolerance = filtrationProperties.getOrDefault<scalar>("steadyTolerance", 0);
+    // Anderson acceleration of a steady solve (a coupled run's sources change: not there)
+    steadyAcceleration acceleration(mesh, filtrationProperties.subOrEmptyDict("steadyAcceleration"));
+    const bool accelerate = acceleration.active() && steadyTolerance > 0 && !coupling.active();
+    const bool consistentStep = accelerate ? acceleration.consistent() : pimple.consistent();
+    Info<< "steadyAcceleration " << (accelerate ? acceleration.typeName() : word("none")) << nl;
 
     Info<< "\nStarting time loop\n" << endl;
 
@@ -68,6 +74,7 @@ int main(int argc, char *argv[])
         // one-way coupling through a steady flow: the flow is not solved again (frozen); quasi-
         // steady: only when its sources changed (couplingHook::solveFlow)
         const bool solveFlow = coupling.solveFlow();
+        if (accelerate) acceleration.beginStep(U, p, phi, driver.gradP());
         while (solveFlow && pimple.loop())
         {
             #include "UEqn.H"
@@ -90,16 +97,26 @@ int main(int argc, char *argv[])
         Info<< "pressureDrop = " << dpNew << " Pa, superficial velocity = " << UsNew << " m/s" << endl;
 
         coupling.afterFluidStep(solveFlow, mag(dpNew - dpOld)/max(mag(dpNew), VSMALL));
+        driver.endStep(U, p, phi);
+        if (accelerate)
+        {
+            scalar gradP = driver.gradP();
+            acceleration.endStep(U, p, phi, gradP);
+            driver.setGradP(gradP);
+            Info<< "steadyAcceleration: step change " << acceleration.residual() << nl;
+        }
+        // accelerated, consecutive pressure drops can agree before the flow has converged: the
+        // plain step's change of U and p (relative rms) must be as small too
         const bool steady =
             solveFlow
          && steadyTolerance > 0
          && runTime.timeIndex() > 2
          && mag(dpNew) + mag(UsNew) > 0
          && mag(dpNew - dpOld) <= steadyTolerance*mag(dpNew)
-         && mag(UsNew - UsOld) <= steadyTolerance*mag(UsNew);
+         && mag(UsNew - UsOld) <= steadyTolerance*mag(UsNew)
+         && (!accelerate || acceleration.residual() <= steadyTolerance);
         dpOld = dpNew;
         UsOld = UsNew;
-        driver.endStep(U, p, phi);
         if (steady)
         {
             Info<< "Steady: pressure drop changed by less than " << steadyTolerance << " (relative)" << nl;

@@ -80,6 +80,9 @@ public:
     //- The kinematic body force along the direction [m/s2]
     scalar gradP() const { return gradP_; }
 
+    //- Set the body force (part of the state an accelerated steady iteration combines)
+    void setGradP(scalar gradP) { gradP_ = gradP; }
+
     //- fixedFlowRate, after a time step: meet the flow rate by scaling g_p, U, phi and p by U/U_s
     void endStep(volVectorField& U, volScalarField& p, surfaceScalarField& phi);
 

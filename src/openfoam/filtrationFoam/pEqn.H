@@ -36,7 +36,7 @@ if (p.needReference())
 tmp<volScalarField> rAtU(rAU);
 tmp<surfaceScalarField> rAtUf(rAUf);
 
-if (pimple.consistent())
+if (consistentStep)   // PIMPLE consistent, or the accelerated steady step's own (filtrationFoam.C)
 {
     rAtU = 1.0/max(1.0/rAU - UEqn.H1(), 0.1/rAU);
     rAtUf = 1.0/fvc::interpolate(1.0/rAtU());
@@ -70,7 +70,7 @@ while (pimple.correctNonOrthogonal())
 
 #include "continuityErrs.H"
 
-p.relax();
+if (accelerate) p.relax(acceleration.pRelaxation()); else p.relax();
 
 U = HbyA - rAtU*seriesPressureGradient(p, resistance, A);
 U.correctBoundaryConditions();
