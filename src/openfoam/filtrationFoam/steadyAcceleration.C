@@ -13,6 +13,8 @@ namespace
     constexpr Foam::scalar restartGrowth = 10;
     // singular values of the Gram matrix below this fraction of the largest are dropped
     constexpr Foam::scalar minCondition = 1e-12;
+    // a restart halves the pressure relaxation down to this (the plain iteration's 0.03)
+    constexpr Foam::scalar minPRelaxation = 0.03;
 }
 
 Foam::steadyAcceleration::steadyAcceleration(const fvMesh& mesh, const dictionary& dict)
@@ -21,7 +23,7 @@ Foam::steadyAcceleration::steadyAcceleration(const fvMesh& mesh, const dictionar
     type_(typeNames.getOrDefault("type", dict, accelerationType::none)),
     depth_(dict.getOrDefault<label>("depth", 20)),
     consistent_(dict.getOrDefault<bool>("consistent", true)),
-    pRelaxation_(dict.getOrDefault<scalar>("pRelaxation", 1)),
+    pRelaxation_(dict.getOrDefault<scalar>("pRelaxation", 0.7)),
     restarts_(0),
     gram_(max(depth_, 1), max(depth_, 1), Zero),
     bestResidual_(GREAT),
@@ -168,9 +170,14 @@ void Foam::steadyAcceleration::endStep
     residual_ = sqrt(dot(f, f));
     if (residual_ > restartGrowth*bestResidual_)
     {
+        // the combination or the step itself diverges (an unrelaxed pressure with plugged Darcy
+        // cells): restart the history with the pressure relaxed twice as much
         clear();
         w_ = weights(g);
         ++restarts_;
+        pRelaxation_ = max(0.5*pRelaxation_, minPRelaxation);
+        Info<< "steadyAcceleration: residual " << residual_ << " grew tenfold: restart " << restarts_
+            << ", pressure relaxation " << pRelaxation_ << nl;
     }
     bestResidual_ = min(bestResidual_, residual_);
 

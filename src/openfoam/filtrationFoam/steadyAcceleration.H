@@ -22,18 +22,20 @@ Description
     grows tenfold above the smallest seen. Coefficients summing to one keep the flow rate of
     fixedFlowRate.
 
-    The accelerated step is SIMPLEC (PIMPLE consistent) with the pressure unrelaxed: the plain
-    iteration's strong pressure relaxation damps the modes Anderson needs to see. Only the
+    The accelerated step is SIMPLEC (PIMPLE consistent) with the pressure relaxed by 0.7, not
+    the plain iteration's 0.03, whose strong damping hides the modes Anderson needs to see
+    (unrelaxed, 1.0, diverges in fibreArray's settle phase through plugged depot cells). Only the
     momentum relaxation (fvSolution, 0.97) enters the fixed point (Rhie-Chow face coefficient);
     it is kept, so the converged flow is that of the plain iteration (fibreCell: the same dp to
-    2e-9). fibreCell 16 / 32 / 64: 70 / 102 / 192 steps (tests/test_bench_steady_solve.py).
+    2e-8). fibreCell 16 / 32 / 64: about 70 / 90 / 150-170 steps against 490 / 1218 / 3351
+    (tests/test_bench_steady_solve.py). Each restart halves the pressure relaxation (down to 0.03).
 
     Steady when the pressure drop and flow rate change by under steadyTolerance per step and the
     step's change of U and p (relative rms, residual()) is as small: consecutive accelerated
     pressure drops can agree before the flow has converged.
 
         none       the plain iteration
-        anderson   depth m (`depth`, default 20); `consistent` (yes), `pRelaxation` (1)
+        anderson   depth m (`depth`, default 20); `consistent` (yes), `pRelaxation` (0.7)
 
     Used only for a steady solve (steadyTolerance > 0, coupling none); a coupled run's flow
     changes with its sources and is iterated as fvSolution says.
