@@ -4,6 +4,12 @@ import json
 import pytest
 
 from conftest import run_case, run_launcher
+from filtration_tools.cases import CASES
+from filtration_tools.params import UsageError, resolve
+
+# not a parameter value anywhere: non-finite numbers, nothing, a word where a number or a
+# choice belongs
+BAD_TEXTS = ("nan", "inf", "-inf", "", "many")
 
 
 @pytest.mark.unit
@@ -28,6 +34,38 @@ def test_bad_value_is_named(setting, key):
     res = run_launcher("run", "channelFibre", "--set", setting)
     assert res.returncode == 2
     assert key in res.stderr
+
+
+@pytest.mark.unit
+@pytest.mark.parametrize("case", sorted(CASES))
+def test_every_parameter_refuses_bad_text(case):
+    """Every declared parameter of the scene, given each of BAD_TEXTS, is refused with a
+    UsageError naming it (parsing, then the scene's derive, as the launcher does), except where
+    the text is the parameter's own default (stl: empty, the generated mat)."""
+    scene = CASES[case]
+    accepted = []
+    for p in scene.parameters:
+        for text in BAD_TEXTS:
+            if text == str(p.default):
+                continue
+            try:
+                scene.derive(resolve(scene.parameters, [f"{p.name}={text}"]))
+            except UsageError as err:
+                assert p.name in str(err), f"{p.name}={text!r}: the error does not name it: {err}"
+            else:
+                accepted.append(f"{p.name}={text!r}")
+    print(f"{case}: {len(scene.parameters)} parameters x {len(BAD_TEXTS)} texts, accepted: {accepted}")
+    assert not accepted, f"{case} accepted {accepted}"
+
+
+@pytest.mark.unit
+@pytest.mark.parametrize("case, setting", [("fibreCell", "fibre_diameter=inf"), ("fibreCell", "alpha=nan"),
+                                           ("singleFibre", "Stk=nan")])
+def test_non_finite_value_exits_2(case, setting):
+    """The launcher itself: exit code 2 and the parameter named, no traceback."""
+    res = run_launcher("run", case, "--set", setting)
+    assert res.returncode == 2, res.stderr
+    assert setting.split("=")[0] in res.stderr and "Traceback" not in res.stderr
 
 
 @pytest.mark.unit

@@ -1,8 +1,9 @@
 """Scene parameters: declared once per case with unit, default and valid range; parsed strictly.
 
-A bad --set (unknown key, unparsable value, value out of range) raises UsageError naming the
-key; the launcher turns it into exit code 2 before anything is written.
+A bad --set (unknown key, unparsable or non-finite value, value out of range) raises UsageError
+naming the key; the launcher turns it into exit code 2 before anything is written.
 """
+import math
 from dataclasses import dataclass
 from typing import Optional
 
@@ -44,6 +45,9 @@ class Param:
                 value = float(text)
         except ValueError:
             raise UsageError(f"parameter '{self.name}': cannot read '{text}' as {self.kind.__name__}") from None
+        if not math.isfinite(value):
+            # nan compares false with every bound, inf passes an open one: neither is a parameter
+            raise UsageError(f"parameter '{self.name}': '{text}' is not a finite number")
         self.check(value)
         return value
 
