@@ -14,6 +14,8 @@ PARAMETERS = [
     positive("U", 0.01, "m/s", "mean velocity (fixed flow rate)"),
     *FLUID,
     Param("cells", 40, "1", "cells across the height (even)", lo=4),
+    Param("cells_along", 4, "1", "cells along the periodic length (the flow is uniform along it: more only "
+          "to make a large case, e.g. for the MPI benchmark)", lo=1),
     Param("wall_grading", 4.0, "1", "centre-to-wall cell size ratio", lo=1.0),
     *SOLVER,
 ]
@@ -42,10 +44,9 @@ def centreline_velocity(case, height):
 
 
 def execute(e, out_dir, launch):
-    nx = 4
     case = prepare_case("channel", out_dir, {
         **solver_parameters(e, e["height"]), "L": e["length"], "H": e["height"],
-        "depth": e["length"] / nx, "nx": nx, "ny": e["cells"], "wallGrading": e["wall_grading"],
+        "depth": e["length"] / 4, "nx": e["cells_along"], "ny": e["cells"], "wallGrading": e["wall_grading"],
         "wallGradingInv": 1.0 / e["wall_grading"], "U": e["U"], "np": launch.np,
         "decomposition": (1, launch.np, 1)})
     run_app(case, "blockMesh")
