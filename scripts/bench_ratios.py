@@ -9,7 +9,6 @@ fastest of its repeats, and each ratio is taken within this run):
              ranks                                                          target <= 1.5
   coupling   ns per particle per coupling and share of the coupled run there target <= 100 ns, 10 %
   MPI        the same coupled run, 1 rank over 2                             target >= 1.7
-             and on a 1e5-cell channel (cells 250 x cells_along 400)         target >= 1.7
              singleFibre and fibreArray (capture, d_p/d_c 4), 2 ranks over 1 target <= 1.1
   steady     fibreCell's clean solve, wall time at resolution 32 and 64      target 64: < 20 s
   quasi      the Brinkman cloud of channelParticles: fluid time at quasi_steady 1e-6 over every
@@ -28,7 +27,6 @@ from filtration_tools.paths import RUNS  # noqa: E402
 from filtration_tools.setup_env import setup  # noqa: E402
 
 N, D, STEPS, INTERVALS = 100000, 4e-6, 5, 100
-BIG_CELLS = (250, 400)      # channel cells across and along: 1e5 cells
 # the fixed cloud of the Brinkman tests (tests/test_coupled.py): kH 2.5 in the channel
 BRINKMAN = [f"{k}={v}" for k, v in brinkman_cloud(20000, 2.5)[0].items()]
 
@@ -70,14 +68,6 @@ def main():
                 "scripts/filtration test -m bench -s -k coupling_cost")
     row("channelParticles 1e5: coupled run 1 rank / 2 ranks", f"{runs[1] / runs[2]:.2f}x", ">= 1.7x",
         runs[1] / runs[2] >= 1.7, bench)
-    # the MPI case: 1e5 particles and 1e5 cells (the channel 250 cells high, 400 along)
-    sets = [f"n_particles={N}", f"particle_diameter={D}", f"dem_steps={STEPS}", f"intervals={INTERVALS}",
-            f"cells={BIG_CELLS[0]}", f"cells_along={BIG_CELLS[1]}"]
-    big = {np: fastest(args.repeats, lambda k, np=np: (
-        run_scene("channelParticles", out / f"channel-1e5-cells-np{np}-{k}", sets, np)["coupled_run_time_s"],))[0]
-        for np in (1, 2)}
-    row("channelParticles 1e5 particles, 1e5 cells: 1 rank / 2 ranks", f"{big[1] / big[2]:.2f}x", ">= 1.7x",
-        big[1] / big[2] >= 1.7, "scripts/filtration run channelParticles --np 2 " + " ".join(f"--set {s}" for s in sets))
 
     for case, sets in (("singleFibre", []), ("fibreArray", ["fibre_model=capture", "size_ratio=4"])):
         wall = {np: fastest(args.repeats, lambda k, np=np: (

@@ -48,7 +48,7 @@ int main(int argc, char *argv[])
     // Optional: end the run when the pressure drop changes by less than this per step (relative)
     const scalar steadyTolerance = filtrationProperties.getOrDefault<scalar>("steadyTolerance", 0);
     // Anderson acceleration of a steady solve (a coupled run's sources change: not there)
-    steadyAcceleration acceleration(mesh, filtrationProperties.subOrEmptyDict("steadyAcceleration"));
+    steadyAcceleration acceleration(mesh, filtrationProperties.subOrEmptyDict("steadyAcceleration"), nu.value());
     const bool accelerate = acceleration.active() && steadyTolerance > 0 && !coupling.active();
     const bool consistentStep = accelerate ? acceleration.consistent() : pimple.consistent();
     Info<< "steadyAcceleration " << (accelerate ? acceleration.typeName() : word("none")) << nl;

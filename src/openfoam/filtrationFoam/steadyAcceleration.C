@@ -17,9 +17,10 @@ namespace
     constexpr Foam::scalar minPRelaxation = 0.03;
 }
 
-Foam::steadyAcceleration::steadyAcceleration(const fvMesh& mesh, const dictionary& dict)
+Foam::steadyAcceleration::steadyAcceleration(const fvMesh& mesh, const dictionary& dict, scalar nu)
 :
     mesh_(mesh),
+    nu_(nu),
     type_(typeNames.getOrDefault("type", dict, accelerationType::none)),
     depth_(dict.getOrDefault<label>("depth", 20)),
     consistent_(dict.getOrDefault<bool>("consistent", true)),
@@ -99,6 +100,11 @@ Foam::scalarField Foam::steadyAcceleration::weights(const scalarField& g) const
     scalar p2 = 0;
     for (label i = 0; i < nCells; ++i) p2 += V[i]*sqr(g[3*nCells + i] - pm);
     reduce(p2, sumOp<scalar>());
+    // a pressure all but uniform (a periodic channel: the driver's body force carries the drop)
+    // is weighed by the viscous scale nu U_rms / L instead, L the domain's largest extent:
+    // relative to its own tiny variance, round-off would dominate the norm
+    const scalar L = cmptMax(mesh_.bounds().span());
+    p2 = max(p2, sqr(nu_/L)*u2);
 
     scalarField w(g.size(), Zero);
     const scalar wu = u2 > VSMALL ? 1/u2 : 1/Vsum;

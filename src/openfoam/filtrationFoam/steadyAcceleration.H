@@ -16,8 +16,8 @@ Description
         x_{k+1} = G(x_k) - sum_j gamma_j (G(x_{j+1}) - G(x_j))
 
     which on an affine map is GMRES on I - G. W weighs U and p by cell volume, each scaled by its
-    mean square at the first step (and at each restart); phi and g_p are combined but not
-    weighed. The Gram matrix gains one row per step and is solved by its SVD pseudo-inverse
+    mean square at the first step (and at each restart), p's at least (nu U_rms / L)^2; phi and
+    g_p are combined but not weighed. The Gram matrix gains one row per step and is solved by its SVD pseudo-inverse
     (singular values below 1e-12 of the largest dropped); the history restarts when the residual
     grows tenfold above the smallest seen. Coefficients summing to one keep the flow rate of
     fixedFlowRate.
@@ -27,7 +27,7 @@ Description
     (unrelaxed, 1.0, diverges in fibreArray's settle phase through plugged depot cells). Only the
     momentum relaxation (fvSolution, 0.97) enters the fixed point (Rhie-Chow face coefficient);
     it is kept, so the converged flow is that of the plain iteration (fibreCell: the same dp to
-    2e-8). fibreCell 16 / 32 / 64: about 70 / 90 / 150-170 steps against 490 / 1218 / 3351
+    2e-8). fibreCell 16 / 32 / 64: 67 / 91 / 151 steps against 490 / 1218 / 3351
     (tests/test_bench_steady_solve.py). Each restart halves the pressure relaxation (down to 0.03).
 
     Steady when the pressure drop and flow rate change by under steadyTolerance per step and the
@@ -66,6 +66,7 @@ public:
 
 private:
     const fvMesh& mesh_;
+    scalar nu_;                     // kinematic viscosity: the pressure's viscous scale
     accelerationType type_;
     label depth_;
     bool consistent_;
@@ -95,7 +96,7 @@ private:
     scalar dot(const scalarField& a, const scalarField& b) const;
 
 public:
-    steadyAcceleration(const fvMesh& mesh, const dictionary& dict);
+    steadyAcceleration(const fvMesh& mesh, const dictionary& dict, scalar nu);
 
     const word& typeName() const { return typeNames[type_]; }
     bool active() const { return type_ != accelerationType::none; }
