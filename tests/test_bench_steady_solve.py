@@ -1,6 +1,6 @@
 """Benchmark (opt-in: -m bench): the steady creeping-flow solve, plain and Anderson-accelerated.
 
-fibreCell at resolution 16, 32 and 64 (1024 to 16384 cells), each solved to steady twice in one
+fibreCell at resolution 16, 32 and 64 (1088 to 16384 cells), each solved to steady twice in one
 session: the relaxed pseudo-transient iteration alone (steady_acceleration=none) and Anderson-
 accelerated (the default; src/openfoam/filtrationFoam/steadyAcceleration.H). Both iterate to the
 same fixed point, so their pressure drops must agree to the plain run's own stopping error,

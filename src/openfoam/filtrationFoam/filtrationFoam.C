@@ -14,7 +14,7 @@ Description
     The inlet-outlet pressure drop is written every time step (pressureDrop).
 
     Configuration: constant/filtrationProperties (darcy, flowDriver, pressureDrop,
-    optional steadyTolerance), constant/couplingProperties (coupling), constant/transportProperties
+    optional steadyTolerance and steadyAcceleration: a steady solve Anderson-accelerated), constant/couplingProperties (coupling), constant/transportProperties
     (nu, rho), constant/turbulenceProperties (simulationType laminar).
 \*---------------------------------------------------------------------------*/
 

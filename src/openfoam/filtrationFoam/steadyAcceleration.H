@@ -100,7 +100,6 @@ public:
 
     const word& typeName() const { return typeNames[type_]; }
     bool active() const { return type_ != accelerationType::none; }
-    label restarts() const { return restarts_; }
 
     //- The accelerated step's pressure corrector: SIMPLEC (PIMPLE consistent) and its pressure
     //  relaxation factor, in place of fvSolution's for the plain iteration
