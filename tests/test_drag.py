@@ -16,8 +16,7 @@ create_atoms 1 single 0 0 0 units box
 set atom 1 diameter {d} density {rho_p}
 velocity all set 0 0 0 units box
 {gravity}
-fix drag all filtration/drag law {law} mu {mu} rho_f {rho_f} flow uniform {U} 0 0 {buoyancy}
-fix integrate all nve/sphere
+fix drag all filtration/drag law {law} mu {mu} rho_f {rho_f} flow uniform {U} 0 0 {buoyancy} {integrator}
 timestep {dt}
 variable vx equal vx[1]
 variable vy equal vy[1]
@@ -27,11 +26,15 @@ run {steps}
 """
 
 
-def deck(dt, steps, law="stokes", U=0.01, g=0.0, every=1, rho_f=RHO_F, d=D):
+# the two ways of integrating: the drag fix's own pass (integrate yes), or nve/sphere beside it
+INTEGRATORS = {"drag": "integrate yes", "nveSphere": "\nfix integrate all nve/sphere"}
+
+
+def deck(dt, steps, law="stokes", U=0.01, g=0.0, every=1, rho_f=RHO_F, d=D, integrator="nveSphere"):
     gravity = f"fix grav all gravity {g} vector 0 -1 0" if g else ""
     buoyancy = f"buoyancy 0 {-g} 0" if g else ""
     return DECK.format(d=d, rho_p=RHO_P, gravity=gravity, law=law, mu=MU, rho_f=rho_f, U=U,
-                       buoyancy=buoyancy, dt=dt, steps=steps, every=every)
+                       buoyancy=buoyancy, dt=dt, steps=steps, every=every, integrator=INTEGRATORS[integrator])
 
 
 def thermo_rows(out):
@@ -39,12 +42,14 @@ def thermo_rows(out):
 
 
 @pytest.mark.validate
+@pytest.mark.parametrize("integrator", sorted(INTEGRATORS))
 @pytest.mark.parametrize("ratio", [0.01, 0.1, 1.0, 10.0, 1000.0])
-def test_stokes_relaxation(tmp_path, check, ratio):
-    """From rest in uniform flow: u(t) = U (1 - exp(-t/tau)) within 0.1 % at every step, any dt/tau."""
+def test_stokes_relaxation(tmp_path, check, ratio, integrator):
+    """From rest in uniform flow: u(t) = U (1 - exp(-t/tau)) within 0.1 % at every step, any dt/tau,
+    integrated by the drag fix itself or by nve/sphere."""
     U, dt = 0.01, ratio * TAU
     steps = max(int(5.0 / ratio), 5)
-    rc, out, _ = run_deck(tmp_path, deck(dt, steps, U=U))
+    rc, out, _ = run_deck(tmp_path, deck(dt, steps, U=U, integrator=integrator))
     assert rc == 0, out
     rows = [r for r in thermo_rows(out) if r[0] > 0]
     worst = max(abs(vx - U * (1 - math.exp(-step * dt / TAU))) / (U * (1 - math.exp(-step * dt / TAU)))
@@ -54,12 +59,13 @@ def test_stokes_relaxation(tmp_path, check, ratio):
 
 
 @pytest.mark.validate
+@pytest.mark.parametrize("integrator", sorted(INTEGRATORS))
 @pytest.mark.parametrize("ratio", [0.1, 1000.0])
-def test_stokes_terminal_velocity(tmp_path, check, ratio):
+def test_stokes_terminal_velocity(tmp_path, check, ratio, integrator):
     """Settling with gravity and buoyancy: V_t = g tau (rho_p - rho_f)/rho_p."""
     g, dt = 9.81, ratio * TAU
     steps = max(int(40.0 / ratio), 20)
-    rc, out, _ = run_deck(tmp_path, deck(dt, steps, U=0.0, g=g, every=steps))
+    rc, out, _ = run_deck(tmp_path, deck(dt, steps, U=0.0, g=g, every=steps, integrator=integrator))
     assert rc == 0, out
     vy = thermo_rows(out)[-1][2]
     check(f"Stokes terminal velocity, dt/tau={ratio:g} [m/s]", -g * TAU * (RHO_P - RHO_F) / RHO_P, vy, 1e-6,
@@ -130,3 +136,62 @@ def test_drag_before_state_fix_is_enforced(tmp_path):
     text = deck(1e-6, 1).replace("fix drag all", "fix state all filtration/state\nfix drag all")
     rc, out, _ = run_deck(tmp_path, text)
     assert rc == 1 and "before fix filtration/state" in out, out[-600:]
+
+
+@pytest.mark.unit
+def test_integrate_yes_refuses_a_second_integrator(tmp_path):
+    """integrate yes with nve/sphere on the same particles would integrate them twice: refused by name."""
+    text = deck(1e-6, 1, integrator="drag").replace("fix drag all", "fix twice all nve/sphere\nfix drag all")
+    rc, out, _ = run_deck(tmp_path, text)
+    assert rc == 1 and "fix twice (nve/sphere)" in out and "integrate yes" in out, out[-600:]
+
+
+# One particle settling in oil onto the fibre model's plane (glide with friction, then sticking):
+# the drag fix integrating (integrate yes) against nve/sphere integrating.
+GLIDE_DECK = deck_header() + """fix m1 all property/global elasticity peratomtypepair 2 0.5 0.5 0.5 0.5
+fix m2 all property/global fibreFriction peratomtypepair 2 0.3 0.3 0.3 0.3
+fix m3 all property/global stickingForce peratomtypepair 2 0 1e-9 1e-9 1e-9
+fix m4 all property/global adhesionForce peratomtypepair 2 0 0 0 0
+fix drag all filtration/drag law stokes mu 0.05 rho_f 850 flow uniform {U} 0 0 buoyancy 0 -9.81 0 {integrate}
+fix state all filtration/state
+fix wall all wall/gran model impulse tangential off cohesion fibre primitive type 2 yplane 0.0
+fix grav all gravity 9.81 vector 0 -1 0
+create_atoms 1 single 0 5.1e-6 0 units box
+set atom 1 diameter 1e-5 density 2500
+velocity all set 0 0 0 units box
+pair_style none
+{nve}
+timestep 1e-4
+variable vx equal vx[1]
+variable px equal x[1]
+variable py equal y[1]
+thermo_style custom step v_vx v_px v_py f_state[2] f_state[3]
+thermo_modify format float %.17g
+thermo 100
+run 3000
+"""
+
+
+@pytest.mark.validate
+@pytest.mark.parametrize("U", [2e-3, 2e-7])
+def test_integrate_yes_moves_particles_as_nve_sphere(tmp_path, check, U):
+    """The fused integration is nve/sphere's velocity Verlet with the same drag kicks: a particle
+    settling 0.1 um onto the plane, then gliding (flow U 2 mm/s: drag 9e-9 N over the friction
+    eta N = 2.5e-12 N, still gliding at the end 60 diameters on) or immobilised at touch (U 0.2 um/s:
+    drag 9e-13 N, held by friction, Eq. 18) follows the same path to round-off
+    (1e-12 of the distance travelled) with the same glide and immobilisation counts."""
+    rows = {}
+    for name, integrate, nve in (("drag", "integrate yes", ""), ("nveSphere", "", "fix integrate all nve/sphere")):
+        rc, out, _ = run_deck(tmp_path / name, GLIDE_DECK.format(U=U, integrate=integrate, nve=nve))
+        assert rc == 0, out[-2000:]
+        rows[name] = [tuple(map(float, m.groups())) for m in
+                      re.finditer(r"^\s*(\d+)\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+)\s*$", out, re.M)]
+    a, b = rows["drag"], rows["nveSphere"]
+    assert len(a) == len(b) == 31, (len(a), len(b))
+    travelled = max(abs(r[2]) for r in b) + 1e-6             # along the plane, and the settling
+    worst = max(abs(p[2] - q[2]) + abs(p[3] - q[3]) for p, q in zip(a, b))
+    check(f"path difference / distance travelled, U {U:g}", 0.0, worst / travelled, 1e-12)
+    assert [p[4:] for p in a] == [q[4:] for q in b], "glide and immobilisation counts differ"
+    gliding, held = b[-1][4:]
+    assert (gliding, held) == ((0.0, 1.0) if U < 1e-6 else (1.0, 0.0)), b[-1]
+    assert travelled > (0.0 if U < 1e-6 else 5e-4), travelled

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 #include "atom.h"
+#include "domain.h"
 #include "error.h"
 #include "fix_property_atom.h"
 #include "force.h"
@@ -26,10 +27,11 @@ constexpr const char *FLUID_FORCE = "filtrationFluidForce";
 
 FixFiltrationDrag::FixFiltrationDrag(LAMMPS *lmp, int narg, char **arg)
   : Fix(lmp, narg, arg), law(Filtration::DragLaw::stokes), mu(-1.0), rho_f(-1.0), coupled(false),
-    fluidVelocity(NULL), fluidImpulse(NULL), fluidForce(NULL), state(NULL), dragCoefficient(NULL), drag(NULL),
+    fluidVelocity(NULL), fluidImpulse(NULL), fluidForce(NULL), state(NULL), drag(NULL),
     nmax(0), maxRe(0.0)
 {
-  const char *usage = "fix filtration/drag law NAME mu MU rho_f RHO flow uniform UX UY UZ|coupled [buoyancy GX GY GZ]";
+  const char *usage = "fix filtration/drag law NAME mu MU rho_f RHO flow uniform UX UY UZ|coupled [buoyancy GX GY GZ] "
+                      "[integrate yes|no]";
   u_uniform[0] = u_uniform[1] = u_uniform[2] = 0.0;
   g_buoyancy[0] = g_buoyancy[1] = g_buoyancy[2] = 0.0;
   bool has_law = false, has_flow = false;
@@ -53,6 +55,12 @@ FixFiltrationDrag::FixFiltrationDrag(LAMMPS *lmp, int narg, char **arg)
       else error->all(FLERR, "fix filtration/drag: flow must be 'uniform UX UY UZ' or 'coupled'");
       has_flow = true;
     } else if (key == "buoyancy") { need(3); for (int k = 0; k < 3; ++k) g_buoyancy[k] = force->numeric(FLERR, arg[++i]); }
+    else if (key == "integrate") {
+      need(1);
+      const std::string yes = arg[++i];
+      if (yes != "yes" && yes != "no") error->all(FLERR, "fix filtration/drag: 'integrate' must be yes or no");
+      integrates = yes == "yes";
+    }
     else error->all(FLERR, (std::string("fix filtration/drag: unknown keyword '") + key + "'; usage: " + usage).c_str());
   }
   if (!has_law) error->all(FLERR, "fix filtration/drag: missing 'law NAME'");
@@ -60,6 +68,8 @@ FixFiltrationDrag::FixFiltrationDrag(LAMMPS *lmp, int narg, char **arg)
   if (!(mu > 0.0)) error->all(FLERR, "fix filtration/drag: 'mu' (dynamic viscosity, Pa s) must be given and > 0");
   if (!(rho_f >= 0.0)) error->all(FLERR, "fix filtration/drag: 'rho_f' (fluid density) must be given and >= 0");
   if (!atom->rmass_flag || !atom->radius_flag) error->all(FLERR, "fix filtration/drag needs atom_style granular");
+  if (integrates && !atom->sphere_flag) error->all(FLERR, "fix filtration/drag integrate yes needs atom_style granular (sphere)");
+  time_integrate = integrates ? 1 : 0;
   buoyant = g_buoyancy[0] != 0.0 || g_buoyancy[1] != 0.0 || g_buoyancy[2] != 0.0;
   reynoldsDependent = law != Filtration::DragLaw::stokes && law != Filtration::DragLaw::none;
   for (double Re_s : Filtration::dragJumps(law))
@@ -77,14 +87,6 @@ FixFiltrationDrag::~FixFiltrationDrag()
 
 void FixFiltrationDrag::post_create()
 {
-  // per-particle drag coefficient beta [kg/s] of the last evaluation, for fix filtration/state
-  {
-    const char *fixarg[] = {Filtration::DRAG_COEFFICIENT_PROPERTY, "all", "property/atom",
-                            Filtration::DRAG_COEFFICIENT_PROPERTY, "scalar", "yes", "no", "no", "0"};
-    if (!modify->find_fix_property(Filtration::DRAG_COEFFICIENT_PROPERTY, "property/atom", "scalar", 0, 0, style,
-                                   false))
-      dragCoefficient = modify->add_fix_property_atom(9, const_cast<char **>(fixarg), style);
-  }
   if (!coupled) return;
   // per-particle coupling data; property/atom values migrate with their particles between ranks
   auto vectorProperty = [&](const char *name, int n, const char *initial) {
@@ -102,7 +104,26 @@ void FixFiltrationDrag::post_create()
 
 int FixFiltrationDrag::setmask()
 {
-  return PRE_INITIAL_INTEGRATE | PRE_FINAL_INTEGRATE;
+  // integrating, the half kicks come after fix filtration/state's pre-integrate holds
+  return integrates ? INITIAL_INTEGRATE | PRE_FINAL_INTEGRATE | FINAL_INTEGRATE
+                    : PRE_INITIAL_INTEGRATE | PRE_FINAL_INTEGRATE;
+}
+
+// integrate yes: no particle of the group may be integrated by another fix as well
+void FixFiltrationDrag::checkSingleIntegrator()
+{
+  for (int k = 0; k < modify->nfix; ++k) {
+    Fix *other = modify->fix[k];
+    if (other == this || !other->time_integrate) continue;
+    int mine = 0, all = 0;
+    for (int i = 0; i < atom->nlocal && !mine; ++i)
+      mine = (atom->mask[i] & groupbit) && (atom->mask[i] & other->groupbit);
+    MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MAX, world);
+    if (all)
+      error->all(FLERR, (std::string("fix filtration/drag integrate yes integrates its group itself, but fix ") +
+                         other->id + " (" + other->style + ") integrates some of the same particles: remove one")
+                            .c_str());
+  }
 }
 
 void FixFiltrationDrag::init()
@@ -116,13 +137,13 @@ void FixFiltrationDrag::init()
   // immobilised particles (fix filtration/state) feel the steady drag, see halfStep
   state = static_cast<FixPropertyAtom *>(
       modify->find_fix_property(Filtration::STATE_PROPERTY, "property/atom", "scalar", 0, 0, style, false));
-  dragCoefficient = static_cast<FixPropertyAtom *>(modify->find_fix_property(
-      Filtration::DRAG_COEFFICIENT_PROPERTY, "property/atom", "scalar", 0, 0, style, false));
+  if (integrates) checkSingleIntegrator();
 }
 
 void FixFiltrationDrag::setup(int)
 {
   // the set-up forces carry no drag yet: nothing to subtract at the first half kick
+  if (integrates) return;                        // integrating, f never holds the drag
   if (atom->nmax > nmax) {
     nmax = atom->nmax;
     memory->destroy(drag);
@@ -131,48 +152,73 @@ void FixFiltrationDrag::setup(int)
   for (int i = 0; i < atom->nlocal; ++i) drag[i][0] = drag[i][1] = drag[i][2] = 0.0;
 }
 
-void FixFiltrationDrag::halfStep(bool subtract_previous)
+void FixFiltrationDrag::growDrag()
 {
-  if (atom->nmax > nmax) {                       // atoms inserted since: their drag starts at 0
-    double **old = drag;
-    drag = NULL;
-    memory->create(drag, atom->nmax, 3, "filtration/drag:drag");
-    for (int i = 0; i < atom->nmax; ++i)
-      for (int k = 0; k < 3; ++k) drag[i][k] = i < nmax && old ? old[i][k] : 0.0;
-    memory->destroy(old);
-    nmax = atom->nmax;
-  }
-  const double h = 0.5 * update->dt, inv_h = 1.0 / h;
-  double **v = atom->v, **f = atom->f;
-  const double *radius = atom->radius, *rmass = atom->rmass;
-  const int *mask = atom->mask;
-  // the per-particle properties looked up once per half kick (this loop is most of a drag-only
-  // DEM step: no division, square root or call per particle on the Stokes path)
-  double *const *J_atom = fluidImpulse ? fluidImpulse->array_atom : NULL;
-  double *const *Fp_atom = coupled ? fluidForce->array_atom : NULL;
-  const double *state_atom = state ? state->vector_atom : NULL;
-  double *beta_atom = dragCoefficient ? dragCoefficient->vector_atom : NULL;
+  if (atom->nmax <= nmax) return;                // atoms inserted since: their drag starts at 0
+  double **old = drag;
+  drag = NULL;
+  memory->create(drag, atom->nmax, 3, "filtration/drag:drag");
+  for (int i = 0; i < atom->nmax; ++i)
+    for (int k = 0; k < 3; ++k) drag[i][k] = i < nmax && old ? old[i][k] : 0.0;
+  memory->destroy(old);
+  nmax = atom->nmax;
+}
+
+// One half kick h = dt/2. The per-particle properties are read through their contiguous storage
+// (property/atom arrays are one block) and everything of a particle is done in one visit: this
+// loop is most of a drag-only DEM step (no division, square root or call per particle on the
+// Stokes path). Integrates: the velocity is set (and with Initial the position moved, x += dt v),
+// omega kicked by the torque as nve/sphere does; else the drag goes into f for nve/sphere, and
+// the next step's first half kick subtracts it (Initial) to recover the other forces.
+template <bool Integrates, bool Initial>
+void FixFiltrationDrag::halfStep()
+{
+  if (!Integrates) growDrag();
+  const int nlocal = atom->nlocal;
+  if (nlocal == 0) { maxRe = 0.0; return; }
+  const double dt = update->dt, h = 0.5 * dt, inv_h = 1.0 / h;
+  // the per-atom arrays as their contiguous blocks, not aliasing each other
+  double *__restrict v = atom->v[0];
+  double *__restrict f = atom->f[0];
+  double *__restrict x = Integrates ? atom->x[0] : NULL;
+  double *__restrict omega = Integrates ? atom->omega[0] : NULL;
+  const double *__restrict torque = Integrates ? atom->torque[0] : NULL;
+  double *__restrict drag_of = Integrates ? NULL : drag[0];
+  const double *__restrict radius = atom->radius;
+  const double *__restrict rmass = atom->rmass;
+  const int *__restrict mask = atom->mask;
+  double *__restrict J = fluidImpulse ? fluidImpulse->array_atom[0] : NULL;
+  const double *__restrict Fp = coupled ? fluidForce->array_atom[0] : NULL;
+  const double *__restrict U = coupled ? fluidVelocity->array_atom[0] : NULL;
+  // immobilised particles are looked up only where the state fix holds some on this rank
+  const double *__restrict state_atom = state && (!contacts || contacts->heldOnRank() > 0) ? state->vector_atom : NULL;
+  const bool everyAtom = groupbit == 1;          // group all: no mask test
   const double stokes_per_d = law == Filtration::DragLaw::none ? 0.0 : 3.0 * M_PI * mu;
+  // buoyancy -rho_f V g = -(rho_f pi/6 g) d^3; nve/sphere's rotation factor (I = 0.4 m r^2, 0.5 for discs)
+  double buoyancy_per_d3[3];
+  for (int k = 0; k < 3; ++k) buoyancy_per_d3[k] = buoyant ? -rho_f * M_PI / 6.0 * g_buoyancy[k] : 0.0;
+  const double dtfrot = 0.5 * dt * force->ftm2v / (domain->dimension == 2 ? 0.5 : 0.4);
   double max_wd2 = 0.0;                          // the largest (|u_f - v| d)^2: Re = rho_f/mu sqrt of it
-  for (int i = 0; i < atom->nlocal; ++i) {
-    if (!(mask[i] & groupbit)) continue;
+  for (int i = 0; i < nlocal; ++i) {
+    if (!everyAtom && !(mask[i] & groupbit)) continue;
     const double m = rmass[i], d = 2.0 * radius[i];
-    double *vi = v[i], *fi = f[i], *dragi = drag[i];
-    double uf[3];
-    fluidVelocityOf(i, uf);
-    double Fo[3], rel[3];
+    double *vi = v + 3 * i, *fi = f + 3 * i;
+    double uf[3], Fextra[3], Fall[3], rel[3];
+    const double d3 = d * d * d;
     for (int k = 0; k < 3; ++k) {
-      Fo[k] = fi[k] - (subtract_previous ? dragi[k] : 0.0);   // other forces of the step
+      uf[k] = flowScale * (U ? U[3 * i + k] : u_uniform[k]);
+      // forces this fix adds besides drag: the coupling layer's fluid force, buoyancy
+      Fextra[k] = (Fp ? Fp[3 * i + k] : 0.0) + buoyancy_per_d3[k] * d3;
+      const double Fo = fi[k] - (!Integrates && Initial ? drag_of[3 * i + k] : 0.0);   // other forces of the step
+      Fall[k] = Fo + Fextra[k];
       rel[k] = uf[k] - vi[k];
     }
     const double wd2 = (rel[0] * rel[0] + rel[1] * rel[1] + rel[2] * rel[2]) * d * d;
     max_wd2 = std::max(max_wd2, wd2);
-    const double beta = reynoldsDependent ? dragCoefficientOf(i, uf) : stokes_per_d * d;
+    // beta = 3 pi mu d phi(Re) (dragCoefficientOf, from the velocities at hand)
+    const double beta = stokes_per_d * d * (reynoldsDependent ? Filtration::dragCorrection(law, rho_f / mu * std::sqrt(wd2)) : 1.0);
     const bool held = state_atom && state_atom[i] == Filtration::IMMOBILISED;
-    if (beta_atom) beta_atom[i] = beta;
-    double Fextra[3], Fdrag[3] = {0.0, 0.0, 0.0}, Fall[3];
-    otherFluidForce(i, Fextra);    // forces this fix adds besides drag: buoyancy, the coupling layer's fluid force
-    for (int k = 0; k < 3; ++k) Fall[k] = Fo[k] + Fextra[k];
+    double Fdrag[3] = {0.0, 0.0, 0.0}, vnew[3] = {vi[0], vi[1], vi[2]};
     if (held) {
       // held in place: the fluid force is the steady drag (the exponential update is for a
       // particle free to relax; held, it would be limited to m u/h and underrate blow-off)
@@ -181,7 +227,7 @@ void FixFiltrationDrag::halfStep(bool subtract_previous)
       // v goes to Ue + (v - Ue) exp(-h/tau) in the coming half kick, with the other forces; the
       // drag is what the kick needs besides them, m (v_new - v)/h - F_other
       const Filtration::StepRelaxation step = Filtration::relaxStep(vi, uf, Fall, m, beta, h);
-      double vnew[3] = {step.v[0], step.v[1], step.v[2]};
+      for (int k = 0; k < 3; ++k) vnew[k] = step.v[k];
       if (!jumps.empty()) {
         const double inv_m = 1.0 / m;
         const double a_other[3] = {Fall[0] * inv_m, Fall[1] * inv_m, Fall[2] * inv_m};
@@ -189,13 +235,29 @@ void FixFiltrationDrag::halfStep(bool subtract_previous)
       }
       const double m_h = m * inv_h;
       for (int k = 0; k < 3; ++k) Fdrag[k] = m_h * (vnew[k] - vi[k]) - Fall[k];
+    } else if (Integrates) {
+      const double h_m = h / m;                   // no drag: nve/sphere's kick by the other forces
+      for (int k = 0; k < 3; ++k) vnew[k] = vi[k] + h_m * Fall[k];
     }
-    double *impulse = J_atom ? J_atom[i] : NULL;
-    const double *Fp = impulse ? Fp_atom[i] : NULL;
     for (int k = 0; k < 3; ++k) {
-      fi[k] = Fall[k] + Fdrag[k];
-      dragi[k] = Fextra[k] + Fdrag[k];
-      if (impulse) impulse[k] += (Fdrag[k] + Fp[k]) * h;
+      if (J) J[3 * i + k] += (Fdrag[k] + Fp[3 * i + k]) * h;
+      if (Integrates) {
+        if (!held) vi[k] = vnew[k];              // held: at rest (fix filtration/state)
+      } else {
+        fi[k] = Fall[k] + Fdrag[k];
+        drag_of[3 * i + k] = Fextra[k] + Fdrag[k];
+      }
+    }
+    if (Integrates) {
+      if (Initial)
+        for (int k = 0; k < 3; ++k) x[3 * i + k] += dt * vi[k];
+      // nve/sphere's rotation; a torque-free particle (the plugin's models exert none) leaves
+      // omega untouched, so the arrays of angular velocity are not streamed for nothing
+      const double *Ti = torque + 3 * i;
+      if (Ti[0] != 0.0 || Ti[1] != 0.0 || Ti[2] != 0.0) {
+        const double dtirot = dtfrot / (radius[i] * radius[i] * m);
+        for (int k = 0; k < 3; ++k) omega[3 * i + k] += dtirot * Ti[k];
+      }
     }
   }
   maxRe = rho_f / mu * std::sqrt(max_wd2);     // reduced over the ranks only when asked (compute_vector)
@@ -265,12 +327,22 @@ Filtration::StepRelaxation FixFiltrationDrag::freeStep(int i, double dt) const
 void FixFiltrationDrag::pre_final_integrate()
 {
   if (contacts) contacts->solveContacts();
-  halfStep(false);
+  if (!integrates) halfStep<false, false>();
 }
 
 void FixFiltrationDrag::pre_initial_integrate()
 {
-  halfStep(true);
+  halfStep<false, true>();
+}
+
+void FixFiltrationDrag::initial_integrate(int)
+{
+  halfStep<true, true>();
+}
+
+void FixFiltrationDrag::final_integrate()
+{
+  halfStep<true, false>();
 }
 
 int FixFiltrationDrag::modify_param(int narg, char **arg)

@@ -1,4 +1,5 @@
 /* fix ID group filtration/drag law NAME mu MU rho_f RHO flow uniform UX UY UZ|coupled [buoyancy GX GY GZ]
+       [integrate yes|no]
 
    Fluid force on the particles: drag F = 3 pi mu d_p phi(Re) (u_f - u_p) with a law of
    coupling/core/drag_laws.h, and optionally buoyancy -rho_f V_p g.
@@ -30,6 +31,14 @@
    3 pi mu d phi (u_f - u_p), which is what its sticking barrier must hold (blow-off).
    With fix filtration/state, the contact forces of each step are solved first (freeStep gives
    the solver each particle's free step) and enter the half kicks as other forces.
+
+   integrate yes: the fix integrates its group itself, nve/sphere's velocity Verlet with the
+   exact drag half kicks in the same pass over the particles: v is set to the relaxed velocity
+   (no drag force is added to f, none stored to subtract), x and omega are updated as
+   nve/sphere does. A drag-only step then streams the particle arrays twice instead of four
+   times (docs/coupling.md, DEM cost). The group must not be integrated by another fix
+   (nve/sphere: checked); f then holds the other forces only (a dump of fx shows no drag).
+   integrate no (default): fix nve/sphere integrates; this fix adds its drag to f.
 */
 #ifndef FILTRATION_FIX_DRAG_H
 #define FILTRATION_FIX_DRAG_H
@@ -52,6 +61,8 @@ public:
   void setup(int vflag);
   void pre_final_integrate();
   void pre_initial_integrate();
+  void initial_integrate(int vflag);
+  void final_integrate();
   double compute_vector(int n);
   //- fix_modify ID velocity UX UY UZ: a new uniform flow (a flow raised step by step);
   //  fix_modify ID scale S: the fluid velocity (uniform or coupled) times S, a creeping flow
@@ -72,7 +83,6 @@ private:
   class FixPropertyAtom *fluidImpulse;   // coupled: (drag + pressure force) impulse for the coupling layer
   class FixPropertyAtom *fluidForce;    // coupled: the coupling layer's pressure force
   class FixPropertyAtom *state;         // fix filtration/state's particle state, if defined
-  class FixPropertyAtom *dragCoefficient;   // beta per particle, for the state fix's glide friction
   double **drag;          // force this fix added in the last half step, per local atom
   int nmax;
   double maxRe;           // largest particle Reynolds number of the last evaluation, on this rank
@@ -82,7 +92,12 @@ private:
 
   class FixFiltrationState *contacts = nullptr;
 
-  void halfStep(bool subtract_previous);
+  bool integrates = false;                 // integrate yes: velocity Verlet done here
+  //- one half kick of the drag (and with Integrates, of the whole velocity Verlet step: Initial
+  //  also moves the particles); without Integrates the drag force goes into f for nve/sphere
+  template <bool Integrates, bool Initial> void halfStep();
+  void growDrag();
+  void checkSingleIntegrator();
   //- beta = 3 pi mu d phi(Re) of local atom i; wd2: (|u_f - v| d)^2, for the largest Re
   double dragCoefficientOf(int i, const double *uf, double *wd2 = nullptr) const;
   bool buoyant = false;                  // g_buoyancy is not zero

@@ -15,8 +15,6 @@ namespace Filtration {
 enum ParticleState { MOBILE = 0, GLIDING = 1, IMMOBILISED = 2 };
 
 constexpr const char *STATE_PROPERTY = "filtrationState";
-// drag coefficient beta = 3 pi mu d phi(Re) [kg/s] of each particle, written by fix filtration/drag
-constexpr const char *DRAG_COEFFICIENT_PROPERTY = "filtrationDragCoefficient";
 constexpr const char *CAPTURED_BY_PROPERTY = "filtrationCapturedBy";
 constexpr const char *CONTACT_FORCE_PROPERTY = "filtrationContactForce";
 

@@ -72,14 +72,13 @@ units si
 region domain block 0 {Lx!r} 0 {W!r} 0 {W!r} units box
 create_box 1 domain
 neighbor {r!r} bin
-fix drag all filtration/drag law {drag_law} mu {mu!r} rho_f {rho_f!r} flow coupled
+fix drag all filtration/drag law {drag_law} mu {mu!r} rho_f {rho_f!r} flow coupled integrate yes
 fix state all filtration/state
 pair_style none
 include {atoms}
 set type 1 diameter {d!r} density 2500
 run 0
 set type 1 property/atom filtrationState 2
-fix integrate all nve/sphere
 timestep {dt!r}
 thermo_modify lost ignore norm no
 variable deposited equal f_state[3]   # immobilised (state 2; f_ indices start at 1)

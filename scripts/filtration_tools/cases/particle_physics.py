@@ -126,7 +126,8 @@ def fragment(e, flow, collisions, ntypes=2):
              f"fix m_sticking all property/global stickingForce peratomtypepair {ntypes} {matrix(2)}",
              f"fix m_adhesion all property/global adhesionForce peratomtypepair {ntypes} {matrix(3)}",
              f"fix drag all filtration/drag law {e['drag_law']} mu {e['mu']!r} rho_f {e['rho_f']!r} flow {flow}"
-             + (f" buoyancy {g[0]!r} {g[1]!r} {g[2]!r}" if gmag > 0 else ""),
+             + (f" buoyancy {g[0]!r} {g[1]!r} {g[2]!r}" if gmag > 0 else "")
+             + " integrate yes",     # it integrates the particles: the decks define no nve/sphere
              "fix state all filtration/state"]
     if collisions:
         cohesion = {"fibre": " cohesion fibre", "capture": " cohesion capture", "none": ""}[e["fibre_model"]]
