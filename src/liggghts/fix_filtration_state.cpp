@@ -13,6 +13,7 @@
 #include "fix_filtration_drag.h"
 #include "fix_property_atom.h"
 #include "modify.h"
+#include "neighbor.h"
 #include "particle_state.h"
 #include "step_relaxation.h"
 #include "update.h"
@@ -175,19 +176,39 @@ void FixFiltrationState::setup(int)
   for (int i = 0; i < atom->nlocal; ++i)
     if (atom->mask[i] & groupbit)
       for (int d = 0; d < 3; ++d) f[i][d] += Fc[i][d];
+  countHeld();                           // a deck may have set states since the last run
+  sweptAtBuild = -1;
+}
+
+void FixFiltrationState::countHeld()
+{
+  const double *s = state->vector_atom;
+  heldLocal = 0;
+  for (int i = 0; i < atom->nlocal; ++i) heldLocal += (atom->mask[i] & groupbit) && s[i] == IMMOBILISED;
+}
+
+void FixFiltrationState::holdAll()
+{
+  if (heldLocal == 0) return;
+  const double *s = state->vector_atom;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if ((atom->mask[i] & groupbit) && s[i] == IMMOBILISED) hold(i);
 }
 
 // Ghost copies (other ranks, periodic images) get their state here, after a re-neighbouring has
-// made new ones and before the contact models read it.
+// made new ones and before the contact models read it. Without a re-neighbouring the ghosts are
+// the same atoms, and pre_final_integrate sent their states after the last change.
 void FixFiltrationState::pre_force(int)
 {
   registered.clear();
   solved_this_step = false;
-  state->do_forward_comm();
+  if (neighbor->ago == 0 || !ghostsCurrent) state->do_forward_comm();
+  ghostsCurrent = true;
 }
 
 void FixFiltrationState::setup_pre_force(int vflag)
 {
+  ghostsCurrent = false;
   pre_force(vflag);
 }
 
@@ -195,9 +216,7 @@ void FixFiltrationState::setup_pre_force(int vflag)
 // seen: hold immobilised particles again.
 void FixFiltrationState::pre_initial_integrate()
 {
-  const double *s = state->vector_atom;
-  for (int i = 0; i < atom->nlocal; ++i)
-    if ((atom->mask[i] & groupbit) && s[i] == IMMOBILISED) hold(i);
+  holdAll();
 }
 
 void FixFiltrationState::hold(int i)
@@ -319,14 +338,19 @@ void FixFiltrationState::solveContacts()
   }
 
   // the particles: this rank's in the contacts
-  in_contact.assign(nlocal, 0);
+  ++solves;
+  if (static_cast<int>(stamp.size()) < nlocal) {
+    stamp.resize(nlocal, 0);
+    slot.resize(nlocal, 0);
+  }
+  auto inContact = [&](int m) { return stamp[m] == solves; };
   particles.clear();
   for (const Registered &r : own)
     for (std::int64_t tag : {r.c.i, r.c.j}) {
       if (tag < 0) continue;
       const int m = localOf(tag);
-      if (m < 0 || in_contact[m]) continue;
-      in_contact[m] = 1;
+      if (m < 0 || inContact(m)) continue;
+      stamp[m] = solves;
       particles.push_back(particleStep(m));
     }
   if (comm->nprocs > 1) {
@@ -339,10 +363,10 @@ void FixFiltrationState::solveContacts()
             [](const ParticleStep &a, const ParticleStep &b) { return a.tag < b.tag; });
   // on one rank every particle is local: index hints for the solver, no search by tag
   if (comm->nprocs == 1) {
-    for (size_t p = 0; p < particles.size(); ++p) in_contact[localOf(particles[p].tag)] = static_cast<int>(p) + 1;
+    for (size_t p = 0; p < particles.size(); ++p) slot[localOf(particles[p].tag)] = static_cast<int>(p) + 1;
     for (ContactStep &c : contacts) {
-      c.pi = in_contact[localOf(c.i)] - 1;
-      c.pj = c.j >= 0 ? in_contact[localOf(c.j)] - 1 : -1;
+      c.pi = slot[localOf(c.i)] - 1;
+      c.pj = c.j >= 0 ? slot[localOf(c.j)] - 1 : -1;
     }
   }
   if (comm->nprocs > 1) std::sort(contacts.begin(), contacts.end(), keyLess);
@@ -351,6 +375,7 @@ void FixFiltrationState::solveContacts()
   // forces and states of this rank's particles
   double **f = atom->f, **Fc = contactForce->array_atom;
   double *s = state->vector_atom, *by = capturedBy->vector_atom;
+  bool changed = false;                   // a state changed on this rank (ghosts to update)
   for (size_t p = 0; p < particles.size(); ++p) {
     const int m = localOf(particles[p].tag);
     if (m < 0) continue;
@@ -358,14 +383,41 @@ void FixFiltrationState::solveContacts()
       Fc[m][d] = particles[p].W * (results[p].v[d] - particles[p].A[d]);
       f[m][d] += Fc[m][d];
     }
+    const double before = s[m];
     s[m] = results[p].state;
+    changed = changed || s[m] != before;
+    heldLocal += (s[m] == IMMOBILISED) - (before == IMMOBILISED);
     by[m] = results[p].captured_by;
   }
-  for (int i = 0; i < nlocal; ++i) {
-    if (in_contact[i] || !(atom->mask[i] & groupbit)) continue;
-    Fc[i][0] = Fc[i][1] = Fc[i][2] = 0.0;
-    if (s[i] == GLIDING) s[i] = MOBILE;   // left the wall; an immobilised particle that touches
-  }                                       // nothing (pinned by a deck) stays held
+  // Particles out of contact: no contact force, and one that glided has left the wall (an
+  // immobilised particle that touches nothing, pinned by a deck, stays held). Only the last
+  // solve's particles can need it while the local atoms keep their numbers; after a
+  // re-neighbouring (atoms exchanged, removed, sorted) every atom is swept.
+  auto release = [&](int i) {
+    if (i >= nlocal || inContact(i) || !(atom->mask[i] & groupbit)) return;
+    double *F = Fc[i];
+    if (F[0] != 0.0 || F[1] != 0.0 || F[2] != 0.0) F[0] = F[1] = F[2] = 0.0;   // read-mostly sweep
+    if (s[i] == GLIDING) {
+      s[i] = MOBILE;
+      changed = true;
+    }
+  };
+  if (neighbor->lastcall != sweptAtBuild) {
+    heldLocal = 0;                        // recounted in the same pass
+    for (int i = 0; i < nlocal; ++i) {
+      release(i);
+      heldLocal += (atom->mask[i] & groupbit) && s[i] == IMMOBILISED;
+    }
+    sweptAtBuild = neighbor->lastcall;
+  } else {
+    for (int i : touched) release(i);
+  }
+  touched.clear();
+  for (const ParticleStep &p : particles) {
+    const int m = localOf(p.tag);
+    if (m >= 0) touched.push_back(m);
+  }
+  if (changed) ghostsCurrent = false;
   // contact histories (one rank: the contacts are this rank's own, in the same order)
   const bool same_order = comm->nprocs == 1;
   for (size_t k = 0; k < own.size(); ++k) {
@@ -460,10 +512,11 @@ void FixFiltrationState::gatherShared(std::vector<ParticleStep> &own_particles, 
 void FixFiltrationState::pre_final_integrate()
 {
   if (!drag) solveContacts();             // with drag: called by fix filtration/drag first
-  const double *s = state->vector_atom;
-  for (int i = 0; i < atom->nlocal; ++i)
-    if ((atom->mask[i] & groupbit) && s[i] == IMMOBILISED) hold(i);
-  state->do_forward_comm();
+  holdAll();
+  // the ghosts' states: on one rank sent only if one changed (periodic images); on several the
+  // exchange is collective and another rank's change is not known here, so always
+  if (comm->nprocs > 1 || !ghostsCurrent) state->do_forward_comm();
+  ghostsCurrent = true;
 }
 
 double FixFiltrationState::compute_vector(int n)

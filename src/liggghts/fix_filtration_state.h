@@ -55,6 +55,8 @@ public:
 
   // The step's contact forces, added to atom->f; called once per step before the drag half kick.
   void solveContacts();
+  //- immobilised particles on this rank (0: no per-particle state test needed in a half kick)
+  int heldOnRank() const { return heldLocal; }
 
 private:
   struct Registered {
@@ -72,7 +74,19 @@ private:
   std::vector<Filtration::ParticleStep> particles;
   std::vector<Filtration::ContactStep> contacts;
   std::vector<Filtration::ParticleResult> results;
-  std::vector<int> in_contact;
+  // in contact at solve number `solves` when stamp[m] == solves (slot[m]: its index + 1), so no
+  // per-step clearing of an nlocal array
+  std::vector<long> stamp;
+  std::vector<int> slot;
+  long solves = 0;
+  // local atoms in contact at the last solve: the only ones whose contact force or gliding state
+  // can need resetting, while no re-neighbouring (exchange, sorting) has renumbered the atoms
+  std::vector<int> touched;
+  bigint sweptAtBuild = -1;              // neighbor->lastcall of the last sweep over every atom
+  int heldLocal = 0;                     // immobilised local atoms (the holds skip the loop at 0)
+  bool ghostsCurrent = false;            // ghost states sent since the last change
+  void countHeld();
+  void holdAll();
 
   class FixPropertyAtom *property(const char *name, const char *kind, int ncomponents);
   void hold(int i);
