@@ -33,6 +33,7 @@ DemHost::DemHost(MPI_Comm comm, const std::vector<std::string> &args)
   argv.push_back(nullptr);
   lmp_ = new LAMMPS_NS::LAMMPS(static_cast<int>(owned.size()), argv.data(), comm);
   filtration_register_fixes(lmp_);
+  bindProperties();
 }
 
 DemHost::~DemHost() { delete lmp_; }
@@ -42,12 +43,14 @@ void DemHost::file(const std::string &deck)
   std::string path = deck;
   setUp_ = false;
   lmp_->input->file(&path[0]);
+  bindProperties();
 }
 
 void DemHost::execute(const std::string &line)
 {
   std::string copy = line;
   lmp_->input->one(&copy[0]);
+  bindProperties();                 // a run or a command may have moved the per-atom arrays
 }
 
 void DemHost::command(const std::string &line)
@@ -75,38 +78,17 @@ double DemHost::variable(const std::string &name)
   return lmp_->input->variable->compute_equal(index);
 }
 
-LAMMPS_NS::FixPropertyAtom *DemHost::property(const char *name, int ncomponents) const
+double *DemHost::property(const char *name, int ncomponents) const
 {
-  return static_cast<LAMMPS_NS::FixPropertyAtom *>(lmp_->modify->find_fix_property(
+  auto *p = static_cast<LAMMPS_NS::FixPropertyAtom *>(lmp_->modify->find_fix_property(
       name, "property/atom", ncomponents == 1 ? "scalar" : "vector", ncomponents == 1 ? 0 : ncomponents, 0,
       "coupling", false));
+  if (!p) return nullptr;
+  if (ncomponents == 1) return p->vector_atom;
+  return p->array_atom ? p->array_atom[0] : nullptr;   // one block (LIGGGHTS' 2D arrays)
 }
 
-int DemHost::nLocal() const { return lmp_->atom->nlocal; }
 long DemHost::tag(int i) const { return lmp_->atom->tag[i]; }
-// Positions are mapped into the periodic box: LIGGGHTS wraps them only when it re-neighbours.
-Vec3 DemHost::position(int i) const
-{
-  double x[3] = {lmp_->atom->x[i][0], lmp_->atom->x[i][1], lmp_->atom->x[i][2]};
-  lmp_->domain->remap(x);
-  return {x[0], x[1], x[2]};
-}
-Vec3 DemHost::position(int i, double lead) const
-{
-  double x[3];
-  for (int k = 0; k < 3; ++k) x[k] = lmp_->atom->x[i][k] + lead * lmp_->atom->v[i][k];
-  lmp_->domain->remap(x);
-  return {x[0], x[1], x[2]};
-}
-Vec3 DemHost::wrapped(const Vec3 &x) const
-{
-  double y[3] = {x[0], x[1], x[2]};
-  lmp_->domain->remap(y);
-  return {y[0], y[1], y[2]};
-}
-Vec3 DemHost::velocity(int i) const { const double *v = lmp_->atom->v[i]; return {v[0], v[1], v[2]}; }
-double DemHost::radius(int i) const { return lmp_->atom->radius[i]; }
-double DemHost::mass(int i) const { return lmp_->atom->rmass[i]; }
 double DemHost::timestep() const { return lmp_->update->dt; }
 
 std::vector<Vec3> DemHost::periodicImages(const Vec3 &x, double r) const
@@ -131,68 +113,31 @@ std::vector<Vec3> DemHost::periodicImages(const Vec3 &x, double r) const
 
 void DemHost::bindProperties()
 {
+  LAMMPS_NS::Atom *atom = lmp_->atom;
+  nlocal_ = &atom->nlocal;
+  x_ = atom->x ? atom->x[0] : nullptr;
+  v_ = atom->v ? atom->v[0] : nullptr;
+  radius_ = atom->radius;
+  rmass_ = atom->rmass;
   state_ = property(STATE_PROPERTY, 1);
   fluidVelocity_ = property("filtrationFluidVelocity", 3);
   fluidForce_ = property("filtrationFluidForce", 3);
   fluidImpulse_ = property("filtrationFluidImpulse", 3);
   sampleOwner_ = property("filtrationCouplingCell", 2);
+  const LAMMPS_NS::Domain *d = lmp_->domain;
+  if (!d->box_exist) return;
+  const int periodic[3] = {d->xperiodic, d->yperiodic, d->zperiodic};
+  for (int k = 0; k < 3; ++k) {
+    periodic_[k] = periodic[k] != 0;
+    boxLo_[k] = d->boxlo[k];
+    boxHi_[k] = d->boxhi[k];
+  }
 }
 
-LAMMPS_NS::FixPropertyAtom *DemHost::required(LAMMPS_NS::FixPropertyAtom *p) const
+double *DemHost::missingProperty() const
 {
-  if (!p) lmp_->error->all(FLERR, "coupling: the deck needs 'fix ... filtration/drag ... flow coupled' "
-                                  "(and bindProperties() before the particle pass)");
-  return p;
-}
-
-int DemHost::state(int i) const
-{
-  return state_ ? static_cast<int>(state_->vector_atom[i]) : MOBILE;
-}
-
-void DemHost::setVelocity(int i, const Vec3 &v)
-{
-  for (int k = 0; k < 3; ++k) lmp_->atom->v[i][k] = v[k];
-}
-
-void DemHost::setFluidVelocity(int i, const Vec3 &u)
-{
-  double *a = required(fluidVelocity_)->array_atom[i];
-  for (int k = 0; k < 3; ++k) a[k] = u[k];
-}
-
-void DemHost::setFluidForce(int i, const Vec3 &F)
-{
-  double *a = required(fluidForce_)->array_atom[i];
-  for (int k = 0; k < 3; ++k) a[k] = F[k];
-}
-
-Vec3 DemHost::takeFluidImpulse(int i)
-{
-  double *a = required(fluidImpulse_)->array_atom[i];
-  const Vec3 J = {a[0], a[1], a[2]};
-  a[0] = a[1] = a[2] = 0.0;
-  return J;
-}
-
-Vec3 DemHost::fluidVelocity(int i) const
-{
-  const double *a = required(fluidVelocity_)->array_atom[i];
-  return {a[0], a[1], a[2]};
-}
-
-void DemHost::setSampleOwner(int i, int rank, long cell)
-{
-  double *a = required(sampleOwner_)->array_atom[i];
-  a[0] = rank;
-  a[1] = static_cast<double>(cell);   // exact below 2^53 cells
-}
-
-void DemHost::sampleOwner(int i, int &rank, long &cell) const
-{
-  const double *a = required(sampleOwner_)->array_atom[i];
-  rank = static_cast<int>(a[0]);
-  cell = static_cast<long>(a[1]);
+  lmp_->error->all(FLERR, "coupling: the deck needs 'fix ... filtration/drag ... flow coupled'");
+  throw std::logic_error("unreachable");      // error->all does not return
 }
 
 long DemHost::countMoving()

@@ -9,6 +9,7 @@
 #define FILTRATION_DEM_HOST_H
 
 #include <mpi.h>
+#include <algorithm>
 #include <string>
 #include <utility>
 #include <vector>
@@ -38,24 +39,67 @@ public:
   LAMMPS_NS::LAMMPS *lammps() { return lmp_; }
 
   // The particles this rank owns, as the coupling layer sees them (index 0 .. nLocal()-1; valid
-  // until the next run, which may migrate or remove particles).
-  int nLocal() const;
+  // until the next run, which may migrate or remove particles). Inline on the raw per-atom arrays,
+  // which are bound again after every LIGGGHTS command (LIGGGHTS moves them when it grows them):
+  // a pass over 1e5 particles makes a dozen such calls per particle.
+  int nLocal() const { return *nlocal_; }
   long tag(int i) const;
-  Vec3 position(int i) const;
-  Vec3 position(int i, double lead) const;   // where a particle will be after `lead` seconds at its velocity
-  Vec3 wrapped(const Vec3 &x) const;         // x mapped into the box across its periodic sides
-  Vec3 velocity(int i) const;
-  double radius(int i) const;
-  double mass(int i) const;
-  int state(int i) const;                          // particle_state.h; MOBILE without fix filtration/state
-  void setVelocity(int i, const Vec3 &v);
-  void setFluidVelocity(int i, const Vec3 &u);     // needs fix filtration/drag ... flow coupled
-  void setFluidForce(int i, const Vec3 &F);        // other fluid force (auxiliary-point pressure)
-  Vec3 takeFluidImpulse(int i);                     // drag impulse since the last call, then reset
-  Vec3 fluidVelocity(int i) const;                 // as set by setFluidVelocity
+  //- Positions are mapped into the periodic box: LIGGGHTS wraps them only when it re-neighbours.
+  Vec3 position(int i) const { return wrapped({x_[3 * i], x_[3 * i + 1], x_[3 * i + 2]}); }
+  //- where a particle will be after `lead` seconds at its velocity
+  Vec3 position(int i, double lead) const
+  {
+    return wrapped({x_[3 * i] + lead * v_[3 * i], x_[3 * i + 1] + lead * v_[3 * i + 1],
+                    x_[3 * i + 2] + lead * v_[3 * i + 2]});
+  }
+  //- x mapped into the box across its periodic sides (as LIGGGHTS' Domain::remap)
+  Vec3 wrapped(Vec3 x) const
+  {
+    for (int k = 0; k < 3; ++k) {
+      if (!periodic_[k]) continue;
+      while (x[k] < boxLo_[k]) x[k] += boxHi_[k] - boxLo_[k];
+      while (x[k] >= boxHi_[k]) x[k] -= boxHi_[k] - boxLo_[k];
+      x[k] = std::max(x[k], boxLo_[k]);
+    }
+    return x;
+  }
+  Vec3 velocity(int i) const { return {v_[3 * i], v_[3 * i + 1], v_[3 * i + 2]}; }
+  double radius(int i) const { return radius_[i]; }
+  double mass(int i) const { return rmass_[i]; }
+  //- particle_state.h; MOBILE (0) without fix filtration/state
+  int state(int i) const { return state_ ? static_cast<int>(state_[i]) : 0; }
+  void setVelocity(int i, const Vec3 &v) { for (int k = 0; k < 3; ++k) v_[3 * i + k] = v[k]; }
+  //- needs fix filtration/drag ... flow coupled
+  void setFluidVelocity(int i, const Vec3 &u) { set(required(fluidVelocity_), i, u); }
+  //- other fluid force (auxiliary-point pressure)
+  void setFluidForce(int i, const Vec3 &F) { set(required(fluidForce_), i, F); }
+  //- drag impulse since the last call, then reset
+  Vec3 takeFluidImpulse(int i)
+  {
+    double *a = required(fluidImpulse_) + 3 * i;
+    const Vec3 J = {a[0], a[1], a[2]};
+    a[0] = a[1] = a[2] = 0.0;
+    return J;
+  }
+  //- as set by setFluidVelocity
+  Vec3 fluidVelocity(int i) const
+  {
+    const double *a = required(fluidVelocity_) + 3 * i;
+    return {a[0], a[1], a[2]};
+  }
   //- The rank and cell that sampled particle i (travels with it between ranks); rank -1: none
-  void setSampleOwner(int i, int rank, long cell);
-  void sampleOwner(int i, int &rank, long &cell) const;
+  void setSampleOwner(int i, int rank, long cell)
+  {
+    double *a = required(sampleOwner_) + 2 * i;
+    a[0] = rank;
+    a[1] = static_cast<double>(cell);   // exact below 2^53 cells
+  }
+  void sampleOwner(int i, int &rank, long &cell) const
+  {
+    const double *a = required(sampleOwner_) + 2 * i;
+    rank = static_cast<int>(a[0]);
+    cell = static_cast<long>(a[1]);
+  }
   double timestep() const;
   //- x and its periodic images (across each periodic side of the DEM box within r of it)
   std::vector<Vec3> periodicImages(const Vec3 &x, double r) const;
@@ -72,18 +116,25 @@ public:
   //  object {"NAME": value, ...} to path (rank 0).
   void writeVariables(const std::vector<std::string> &names, const std::string &path,
                       const std::vector<std::pair<std::string, double>> &extra = {});
-  //- Look the per-particle coupling properties up once (fixes may be redefined between runs):
-  //  call before a pass over the particles; the accessors then cost no search.
+  //- Bind the per-atom arrays and coupling properties again (done after every command, run and
+  //  deck; fixes may be redefined between runs). The accessors then cost no search.
   void bindProperties();
 
 private:
   LAMMPS_NS::LAMMPS *lmp_;
   bool setUp_ = false;                      // the last run's set-up still holds
   void execute(const std::string &line);
-  class LAMMPS_NS::FixPropertyAtom *property(const char *name, int ncomponents) const;
-  class LAMMPS_NS::FixPropertyAtom *required(class LAMMPS_NS::FixPropertyAtom *p) const;
-  class LAMMPS_NS::FixPropertyAtom *state_ = nullptr, *fluidVelocity_ = nullptr, *fluidForce_ = nullptr,
-                                   *fluidImpulse_ = nullptr, *sampleOwner_ = nullptr;
+  double *property(const char *name, int ncomponents) const;   // its contiguous values, or null
+  double *required(double *p) const { return p ? p : missingProperty(); }
+  [[noreturn]] double *missingProperty() const;
+  static void set(double *a, int i, const Vec3 &u) { for (int k = 0; k < 3; ++k) a[3 * i + k] = u[k]; }
+  // the bound arrays (LIGGGHTS' contiguous per-atom blocks; null where there are none)
+  const int *nlocal_ = nullptr;
+  double *x_ = nullptr, *v_ = nullptr, *radius_ = nullptr, *rmass_ = nullptr;
+  double *state_ = nullptr, *fluidVelocity_ = nullptr, *fluidForce_ = nullptr, *fluidImpulse_ = nullptr,
+         *sampleOwner_ = nullptr;
+  bool periodic_[3] = {false, false, false};
+  double boxLo_[3] = {0, 0, 0}, boxHi_[3] = {0, 0, 0};
 };
 
 }  // namespace Filtration
