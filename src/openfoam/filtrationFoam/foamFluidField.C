@@ -177,11 +177,80 @@ Foam::scalarField Foam::foamFluidField::cellSizes(const fvMesh& mesh)
 
 long Foam::foamFluidField::locate(const Filtration::Vec3& x, long hint) const
 {
-    // the walk, else the cell octree (a walk that left through a boundary face or cycled in a
-    // non-convex cell); the octree alone: polyMesh::findCell would also find the point's tet
-    // (polyMeshTetDecomposition::findTet), which nothing here uses
+    // the walk from the hint, else from the point's seed cell, else the cell octree (a walk that
+    // left through a boundary face or cycled in a non-convex cell)
     const long c = walk(x, hint);
-    return c >= 0 ? c : mesh_.cellTree().findInside(toPoint(x));
+    if (c >= 0) return c;
+    point pt(toPoint(x));
+    const label seed = seedCell(pt);
+    const long s = seed >= 0 ? walkFrom(pt, seed, false) : -1;
+    return s >= 0 ? s : mesh_.cellTree().findInside(toPoint(x));
+}
+
+Foam::label Foam::foamFluidField::seedCell(const point& pt) const
+{
+    if (mesh_.nCells() == 0) return -1;
+    if (seedCells_.empty())
+    {
+        seedBox_ = boundBox(mesh_.points(), false);           // this rank's part
+        const vector span = seedBox_.span();
+        scalar volume = 1;
+        label dims = 0;
+        for (direction d = 0; d < vector::nComponents; ++d)
+        {
+            if (label(d) == emptyDir_ || span[d] <= 0) continue;
+            volume *= span[d];
+            ++dims;
+        }
+        // bins of equal sides, about four cells each
+        const scalar side = dims > 0 ? Foam::pow(volume*4/mesh_.nCells(), 1.0/dims) : 1;
+        label bins = 1;
+        for (direction d = 0; d < vector::nComponents; ++d)
+        {
+            const bool along = label(d) != emptyDir_ && span[d] > 0;
+            seedBins_[d] = along ? max(label(1), label(span[d]/side + 0.5)) : 1;
+            bins *= seedBins_[d];
+        }
+        seedCells_.setSize(bins, -1);
+        forAll(mesh_.C(), c)
+        {
+            const label b = seedBin(mesh_.C()[c]);
+            if (seedCells_[b] < 0) seedCells_[b] = c;
+        }
+        // bins without a centre (cells longer than a bin along some direction, holes in the
+        // mesh) take a neighbour's: a sweep each way along each direction fills them all
+        label stride = 1;
+        for (direction d = 0; d < vector::nComponents; ++d)
+        {
+            const label n = seedBins_[d];
+            forAll(seedCells_, b)
+            {
+                const label i = (b/stride) % n;
+                if (i > 0 && seedCells_[b] < 0) seedCells_[b] = seedCells_[b - stride];
+            }
+            for (label b = seedCells_.size() - 1; b >= 0; --b)
+            {
+                const label i = (b/stride) % n;
+                if (i < n - 1 && seedCells_[b] < 0) seedCells_[b] = seedCells_[b + stride];
+            }
+            stride *= n;
+        }
+    }
+    return seedCells_[seedBin(pt)];
+}
+
+Foam::label Foam::foamFluidField::seedBin(const point& pt) const
+{
+    label index = 0;                                 // clamped: points outside the box use its edge bins
+    for (direction d = vector::nComponents; d-- > 0;)
+    {
+        const scalar span = seedBox_.span()[d];
+        const label i = span > 0
+            ? min(seedBins_[d] - 1, max(label(0), label((pt[d] - seedBox_.min()[d])/span*seedBins_[d])))
+            : 0;
+        index = index*seedBins_[d] + i;
+    }
+    return index;
 }
 
 long Foam::foamFluidField::walk(const Filtration::Vec3& x, long hint) const

@@ -98,6 +98,17 @@ private:
 
     static constexpr int maxWalk_ = 64;     // cells walked from the hint before searching
 
+    // A point without a usable hint starts its walk at the cell whose centre lies in the point's
+    // bin of a uniform grid over this rank's mesh part (about four cells a bin); the octree only
+    // where that walk fails too (an empty bin, a wall or a cut on the way). The octree's
+    // inside test (with its tet search) alone made the first location of 1e5 new particles 18 %
+    // of a 100-interval coupled run.
+    mutable labelList seedCells_;           // per bin, one cell whose centre is in it, -1: none
+    mutable boundBox seedBox_;
+    mutable FixedList<label, 3> seedBins_;
+    label seedCell(const point& pt) const;
+    label seedBin(const point& pt) const;
+
     //- The face walk from cell c to pt; across translational cyclic faces when acrossCyclics,
     //  moving pt to its image
     long walkFrom(point& pt, label c, bool acrossCyclics) const;
