@@ -150,53 +150,83 @@ void Coupler::exchange()
 {
   dem_.bindProperties();
   const int n = dem_.nLocal();
-  // 1. particle centres, from the cell the particle was sampled in last time when this rank owns it.
   // The interval's forces act at the positions after steps 1..N: the fluid is sampled where the
   // particle will be at their middle, (N + 1)/2 steps on at its velocity (midpoint rule, second
   // order in the interval; for N = 1 where the step's force acts). Where that point is not in the
   // fluid (a particle on a wall), at the particle's position.
   const double lead = 0.5 * settings_.demStepsPerInterval * dem_.timestep();
-  std::vector<PointQuery> centres(n);
-  std::vector<Vec3> x(n);
-  std::vector<char> fresh(n);                       // never sampled: inserted since the last exchange
-  for (int i = 0; i < n; ++i) {
-    x[i] = dem_.position(i, lead);
-    int owner;
-    long cell;
-    dem_.sampleOwner(i, owner, cell);
-    fresh[i] = owner < 0;
-    centres[i] = {i, cell, owner, {x[i][0], x[i][1], x[i][2]}};
-  }
   const PressureForce model = settings_.pressureForce;
   const int askedAtCentre = (model == PressureForce::paper ? withPressure
                              : model == PressureForce::undisturbedStress ? withStress : velocityOnly)
                             | (settings_.deposit && settings_.depositLoad == DepositLoad::darcy ? withDarcy : 0);
+  withAuxiliaryPoints_ = sampledRemotely_ = 0;
+
+  // 0. Most particles were sampled on this rank last time, are found by the walk from that cell,
+  // are smaller than the auxiliary-point threshold and are no deposit: each is sampled and handed
+  // to LIGGGHTS in one visit, no records built (the same samples as the general path below).
+  std::vector<int> rest;                            // the others: particle indices
+  for (int i = 0; i < n; ++i) {
+    int owner;
+    long hint;
+    dem_.sampleOwner(i, owner, hint);
+    if (owner != rank_ || hint < 0 || (settings_.deposit && dem_.state(i) == IMMOBILISED)) {
+      rest.push_back(i);
+      continue;
+    }
+    const Vec3 x = dem_.position(i, lead);
+    const long cell = fluid_.walk(x, hint);
+    const double r = dem_.radius(i);
+    if (cell < 0 || 2.0 * r > settings_.apThreshold * fluid_.cellSize(cell)) {
+      rest.push_back(i);
+      continue;
+    }
+    dem_.setSampleOwner(i, rank_, cell);
+    dem_.setFluidVelocity(i, fluid_.velocity(cell, x));
+    dem_.setFluidForce(i, model == PressureForce::undisturbedStress
+                              ? undisturbedStressForceAtCentre(r, fluid_.stressDivergence(cell, x)) : Vec3{0, 0, 0});
+  }
+
+  // 1. the rest's centres, from the cell the particle was sampled in last time when this rank owns it
+  const int m = static_cast<int>(rest.size());
+  std::vector<PointQuery> centres(m);
+  std::vector<Vec3> x(m);
+  std::vector<char> fresh(m);                       // never sampled: inserted since the last exchange
+  for (int j = 0; j < m; ++j) {
+    const int i = rest[j];
+    x[j] = dem_.position(i, lead);
+    int owner;
+    long cell;
+    dem_.sampleOwner(i, owner, cell);
+    fresh[j] = owner < 0;
+    centres[j] = {j, cell, owner, {x[j][0], x[j][1], x[j][2]}};
+  }
   std::vector<PointSample> centre = resolve(centres, askedAtCentre);
   std::vector<PointQuery> retry;
-  for (int i = 0; i < n; ++i)
-    if (centre[i].rank < 0) {
-      x[i] = dem_.position(i);
-      retry.push_back({i, centres[i].hint, centres[i].owner, {x[i][0], x[i][1], x[i][2]}});
+  for (int j = 0; j < m; ++j)
+    if (centre[j].rank < 0) {
+      x[j] = dem_.position(rest[j]);
+      retry.push_back({j, centres[j].hint, centres[j].owner, {x[j][0], x[j][1], x[j][2]}});
     }
   const std::vector<PointSample> here = resolve(retry, askedAtCentre);   // collective, also when empty
   for (size_t k = 0; k < retry.size(); ++k) centre[retry[k].slot] = here[k];
 
   // 2. auxiliary points of the particles larger than apThreshold cells (where their centre is)
   std::vector<PointQuery> points;
-  std::vector<int> firstPoint(n, -1);
-  std::vector<char> deposited(n, 0);   // a deposit: its resistance (and load) are the Darcy term's
+  std::vector<int> firstPoint(m, -1);
+  std::vector<char> deposited(m, 0);   // a deposit: its resistance (and load) are the Darcy term's
   const int M = static_cast<int>(apNormals_.size());
-  for (int i = 0; i < n; ++i) {
+  for (int j = 0; j < m; ++j) {
+    const int i = rest[j];
     const double r = dem_.radius(i);
-    deposited[i] = settings_.deposit && dem_.state(i) == IMMOBILISED;
-    if (centre[i].rank < 0 || deposited[i] || 2.0 * r <= settings_.apThreshold * centre[i].cellSize) continue;
-    firstPoint[i] = static_cast<int>(points.size());
-    for (int m = 0; m < M; ++m) {
-      const Vec3 &nm = apNormals_[m];
+    deposited[j] = settings_.deposit && dem_.state(i) == IMMOBILISED;
+    if (centre[j].rank < 0 || deposited[j] || 2.0 * r <= settings_.apThreshold * centre[j].cellSize) continue;
+    firstPoint[j] = static_cast<int>(points.size());
+    for (int a = 0; a < M; ++a) {
+      const Vec3 &nm = apNormals_[a];
       // as it lies: beyond a periodic side, the walk from the centre's cell carries it across to
       // its image (resolve, auxiliary)
-      points.push_back({static_cast<int>(points.size()), centre[i].cell, centre[i].rank,
-                        {x[i][0] + r * nm[0], x[i][1] + r * nm[1], x[i][2] + r * nm[2]}});
+      points.push_back({static_cast<int>(points.size()), centre[j].cell, centre[j].rank,
+                        {x[j][0] + r * nm[0], x[j][1] + r * nm[1], x[j][2] + r * nm[2]}});
     }
   }
   // collective: ranks without large particles take part with an empty list
@@ -206,28 +236,28 @@ void Coupler::exchange()
 
   // 3. hand the samples to LIGGGHTS; particles found on no rank are outside the fluid
   std::vector<long> outside;
-  withAuxiliaryPoints_ = sampledRemotely_ = 0;
   const bool darcyLoad = settings_.deposit && settings_.depositLoad == DepositLoad::darcy;
   const std::map<long, Vec3> integratedLoads = darcyLoad ? depositLoads() : std::map<long, Vec3>();
   const Vec3 G = fluid_.meanPressureGradient();
   std::vector<double> p(M);
   std::vector<char> inFluid(M);
   std::vector<Vec3> f;
-  for (int i = 0; i < n; ++i) {
-    if (centre[i].rank < 0) {
+  for (int j = 0; j < m; ++j) {
+    const int i = rest[j];
+    if (centre[j].rank < 0) {
       outside.push_back(dem_.tag(i));
       continue;
     }
     const double r = dem_.radius(i);
-    Vec3 u = centre[i].u, Fp = {0, 0, 0};
+    Vec3 u = centre[j].u, Fp = {0, 0, 0};
     f.clear();
-    if (firstPoint[i] >= 0) {
+    if (firstPoint[j] >= 0) {
       Vec3 mean = {0, 0, 0};
-      for (int m = 0; m < M; ++m) {
-        const PointSample &s = ap[firstPoint[i] + m];
-        inFluid[m] = s.rank >= 0;
-        p[m] = s.p;
-        if (inFluid[m]) f.push_back(s.f);
+      for (int a = 0; a < M; ++a) {
+        const PointSample &s = ap[firstPoint[j] + a];
+        inFluid[a] = s.rank >= 0;
+        p[a] = s.p;
+        if (inFluid[a]) f.push_back(s.f);
         for (int k = 0; k < 3; ++k) mean[k] += s.u[k] / M;
       }
       // the surface average is the drag's (Faxen) only with the whole surface in the fluid;
@@ -236,30 +266,28 @@ void Coupler::exchange()
         u = mean;
         ++withAuxiliaryPoints_;
       }
-      if (model == PressureForce::paper) Fp = paperPressureForce(r, apNormals_, apAntipodes_, p, inFluid, centre[i].p, G);
+      if (model == PressureForce::paper) Fp = paperPressureForce(r, apNormals_, apAntipodes_, p, inFluid, centre[j].p, G);
     }
-    if (model == PressureForce::undisturbedStress && !deposited[i]) {
-      if (f.empty()) f.push_back(centre[i].f);
-      Fp = undisturbedStressForce(r, f);
-    }
-    if (deposited[i] && settings_.depositLoad != DepositLoad::stokes) {
+    if (model == PressureForce::undisturbedStress && !deposited[j])
+      Fp = f.empty() ? undisturbedStressForceAtCentre(r, centre[j].f) : undisturbedStressForce(r, f);
+    if (deposited[j] && settings_.depositLoad != DepositLoad::stokes) {
       // held at rest: a fluid velocity equal to its own gives it no drag; the load is Fp
       // darcy: integrated over the deposit's overlaps where the deposit field holds it, else
       // sampled at its centre (a deposit of this interval; depot mode)
       const auto integrated = integratedLoads.find(dem_.tag(i));
-      const bool darcy = darcyLoad && (integrated != integratedLoads.end() || centre[i].phi > 0.0);
+      const bool darcy = darcyLoad && (integrated != integratedLoads.end() || centre[j].phi > 0.0);
       if (darcy || settings_.depositLoad == DepositLoad::none) {
         Fp = !darcy ? Vec3{0, 0, 0}
              : integrated != integratedLoads.end() ? integrated->second
-                                                   : darcyDepositLoad(r, fluid_.density(), centre[i].R, centre[i].phi, u);
+                                                   : darcyDepositLoad(r, fluid_.density(), centre[j].R, centre[j].phi, u);
         u = dem_.velocity(i);
       }
     }
-    dem_.setSampleOwner(i, centre[i].rank, centre[i].cell);
+    dem_.setSampleOwner(i, centre[j].rank, centre[j].cell);
     dem_.setFluidVelocity(i, u);
     dem_.setFluidForce(i, Fp);
-    if (fresh[i] && settings_.releaseAtFluidVelocity) dem_.setVelocity(i, u);
-    sampledRemotely_ += centre[i].rank != rank_;
+    if (fresh[j] && settings_.releaseAtFluidVelocity) dem_.setVelocity(i, u);
+    sampledRemotely_ += centre[j].rank != rank_;
   }
   removedOutside_ += dem_.remove(outside);
 }
@@ -309,12 +337,17 @@ void Coupler::feedback()
 {
   dem_.bindProperties();
   const double perInterval = 1.0 / (settings_.demStepsPerInterval * dem_.timestep());
+  const double rho = fluid_.density();
+  const bool reynoldsDependent = settings_.law != DragLaw::stokes && settings_.law != DragLaw::none;
   lastFluidForce_ = {0, 0, 0};
   depositChanged_ = false;
-  std::vector<std::vector<ParticleDrag>> items(nprocs_);      // sent to the rank owning the cell
+  // a particle sampled on this rank adds its source here at once; the others' records are sent
+  // to the rank owning the cell (the same on every rank: the fluid's source is cleared by all)
+  std::vector<std::vector<ParticleDrag>> items(nprocs_);
   std::vector<std::vector<StuckSphere>> spheres(nprocs_);
-  if (settings_.momentumFeedback) items[rank_].reserve(dem_.nLocal());
-  for (int i = 0; i < dem_.nLocal(); ++i) {
+  if (settings_.momentumFeedback) fluid_.clearMomentumSource();
+  const int n = dem_.nLocal();
+  for (int i = 0; i < n; ++i) {
     // the sample travels with the particle: LIGGGHTS may have moved it to another rank since
     int owner;
     long cell;
@@ -323,15 +356,21 @@ void Coupler::feedback()
     if (owner < 0) continue;                          // inserted during the interval: next time
     const Vec3 u = dem_.fluidVelocity(i), v = dem_.velocity(i);
     const double d = 2.0 * dem_.radius(i);
-    const double w2 = (u[0] - v[0]) * (u[0] - v[0]) + (u[1] - v[1]) * (u[1] - v[1]) + (u[2] - v[2]) * (u[2] - v[2]);
-    const double Re = fluid_.density() * std::sqrt(w2) * d / settings_.mu;
-    const ParticleDrag item{cell, 3.0 * M_PI * settings_.mu * d * dragCorrection(settings_.law, Re), u,
+    double correction = settings_.law == DragLaw::none ? 0.0 : 1.0;
+    if (reynoldsDependent) {
+      const double w2 = (u[0] - v[0]) * (u[0] - v[0]) + (u[1] - v[1]) * (u[1] - v[1]) + (u[2] - v[2]) * (u[2] - v[2]);
+      correction = dragCorrection(settings_.law, rho * std::sqrt(w2) * d / settings_.mu);
+    }
+    const ParticleDrag item{cell, 3.0 * M_PI * settings_.mu * d * correction, u,
                             {J[0] * perInterval, J[1] * perInterval, J[2] * perInterval}};
     // with a deposit field, the resistance of immobilised particles is the Darcy term's
     const bool inDeposit = settings_.deposit && dem_.state(i) == IMMOBILISED;
     if (!inDeposit) {
       for (int k = 0; k < 3; ++k) lastFluidForce_[k] -= item.meanDrag[k];
-      if (settings_.momentumFeedback) items[owner].push_back(item);
+      if (settings_.momentumFeedback) {
+        if (owner == rank_) addParticleMomentumSource(fluid_, item, rho);
+        else items[owner].push_back(item);
+      }
     }
     if (inDeposit) {
       // a deposit across a periodic side fills the cells on the other side too
@@ -343,8 +382,7 @@ void Coupler::feedback()
     }
   }
   if (settings_.momentumFeedback) {                 // the same on every rank
-    fluid_.clearMomentumSource();
-    addParticleMomentumSource(fluid_, exchangeWithRanks(comm_, items));
+    if (nprocs_ > 1) addParticleMomentumSource(fluid_, exchangeWithRanks(comm_, items));
     fluid_.finishMomentumSource();
   }
   std::vector<int> sentBy;

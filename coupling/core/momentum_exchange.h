@@ -24,15 +24,19 @@ struct ParticleDrag
   Vec3 meanDrag;        // D: drag impulse over the interval / interval [N]
 };
 
+inline void addParticleMomentumSource(FluidField &fluid, const ParticleDrag &p, double rho)
+{
+  if (p.cell < 0) return;
+  const double rhoV = rho * fluid.cellVolume(p.cell);
+  Vec3 F;
+  for (int k = 0; k < 3; ++k) F[k] = (p.beta * p.fluidVelocity[k] - p.meanDrag[k]) / rhoV;
+  fluid.addMomentumSource(p.cell, p.beta / rhoV, F);
+}
+
 inline void addParticleMomentumSource(FluidField &fluid, const std::vector<ParticleDrag> &particles)
 {
-  for (const ParticleDrag &p : particles) {
-    if (p.cell < 0) continue;
-    const double rhoV = fluid.density() * fluid.cellVolume(p.cell);
-    Vec3 F;
-    for (int k = 0; k < 3; ++k) F[k] = (p.beta * p.fluidVelocity[k] - p.meanDrag[k]) / rhoV;
-    fluid.addMomentumSource(p.cell, p.beta / rhoV, F);
-  }
+  const double rho = fluid.density();
+  for (const ParticleDrag &p : particles) addParticleMomentumSource(fluid, p, rho);
 }
 
 }  // namespace Filtration

@@ -65,6 +65,13 @@ inline Vec3 paperPressureForce(double r, const std::vector<Vec3> &n, const std::
   return F;
 }
 
+//- V f: the stress divergence f sampled at the particle's centre alone.
+inline Vec3 undisturbedStressForceAtCentre(double r, const Vec3 &f)
+{
+  const double V = 4.0 / 3.0 * M_PI * r * r * r;
+  return {V * f[0], V * f[1], V * f[2]};
+}
+
 //- V <f>: the stress divergence f sampled at the points in the fluid, averaged.
 inline Vec3 undisturbedStressForce(double r, const std::vector<Vec3> &f)
 {
