@@ -8,7 +8,8 @@ fastest of its repeats, and each ratio is taken within this run):
              packaged LIGGGHTS moving the same particles (liggghts_input/in.channelNative), 1 and 2
              ranks                                                          target <= 1.5
   coupling   ns per particle per coupling and share of the coupled run there target <= 100 ns, 10 %
-  MPI        the same coupled run, 1 rank over 2                             target >= 1.7
+  MPI        the same coupled run, 1 rank over 2, and the issue's case: 1e5 particles on a
+             1e5-cell channel (250 x 400, warm-started clean solve), 1 rank over 2  target >= 1.7
              singleFibre and fibreArray (capture, d_p/d_c 4), 2 ranks over 1 target <= 1.1
   steady     fibreCell's clean solve, wall time at resolution 32 and 64      target 64: < 20 s
   quasi      the Brinkman cloud of channelParticles: fluid time at quasi_steady 1e-6 over every
@@ -66,8 +67,16 @@ def main():
                 "scripts/filtration test -m bench -s -k coupling_cost")
             row("coupling share of the coupled run (1e5, 5 steps)", f"{share:.1%}", "<= 10 %", share <= 0.10,
                 "scripts/filtration test -m bench -s -k coupling_cost")
-    row("channelParticles 1e5: coupled run 1 rank / 2 ranks", f"{runs[1] / runs[2]:.2f}x", ">= 1.7x",
+    row("channelParticles 1e5, 160 cells: coupled run 1 rank / 2 ranks", f"{runs[1] / runs[2]:.2f}x", ">= 1.7x",
         runs[1] / runs[2] >= 1.7, bench)
+    big = [f"n_particles={N}", f"particle_diameter={D}", f"dem_steps={STEPS}", "intervals=20", "cells_along=250",
+           "cells=400", "steady_tolerance=1e-8"]
+    coupled = {np: fastest(args.repeats, lambda k, np=np: (
+        run_scene("channelParticles", out / f"channel-1e5-cells-np{np}-{k}", big, np)["coupled_run_time_s"],))[0]
+        for np in (1, 2)}
+    row("channelParticles 1e5 particles, 1e5 cells: coupled run 1 rank / 2 ranks", f"{coupled[1] / coupled[2]:.2f}x",
+        ">= 1.7x", coupled[1] / coupled[2] >= 1.7,
+        "scripts/filtration run channelParticles --np 2 " + " ".join(f"--set {s}" for s in big))
 
     for case, sets in (("singleFibre", []), ("fibreArray", ["fibre_model=capture", "size_ratio=4"])):
         wall = {np: fastest(args.repeats, lambda k, np=np: (

@@ -22,6 +22,21 @@ def test_channel_poiseuille(tmp_path, check):
 
 @pytest.mark.e2e
 @pytest.mark.validate
+def test_channel_warm_start_reaches_the_same_flow(tmp_path, check):
+    """The analytic profile as the start (initial_flow poiseuille, the default) only warm-starts the
+    steady solve: the discrete flow from rest is the same to its stopping error (steady_tolerance
+    1e-10 per step over a contraction of about 0.99 a step: 1e-8), reached in fewer steps."""
+    rest = run_case("channel", tmp_path / "rest", "initial_flow=rest")
+    warm = run_case("channel", tmp_path / "warm")
+    check("pressure drop, warm start against rest [Pa]", rest["pressure_drop_pa"], warm["pressure_drop_pa"], 1e-8,
+          rel=True)
+    check("centreline velocity, warm start against rest [m/s]", rest["centreline_velocity"],
+          warm["centreline_velocity"], 1e-8, rel=True)
+    assert warm["steps"] < rest["steps"], (warm["steps"], rest["steps"])
+
+
+@pytest.mark.e2e
+@pytest.mark.validate
 @pytest.mark.parametrize("mode", ["depot", "kozenyCarman"])
 def test_darcy_block(tmp_path, check, mode):
     """Porous block: dp = mu U L/k within 0.5 % (depot: mu/k = C; Kozeny-Carman k(phi, d))."""

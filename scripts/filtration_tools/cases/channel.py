@@ -6,7 +6,7 @@ from .. import references
 from ..params import Param, UsageError, positive
 from .base import Case
 from .flow_common import FLUID, SOLVER, flow_outputs, solver_parameters
-from .foam import prepare_case, read_internal_field, read_pressure_drop, run_app, run_solver
+from .foam import prepare_case, read_internal_field, read_pressure_drop, run_app, run_solver, write_internal_field
 
 PARAMETERS = [
     positive("height", 1.0e-3, "m", "channel height H (wall distance)"),
@@ -17,6 +17,8 @@ PARAMETERS = [
     Param("cells_along", 4, "1", "cells along the periodic length (the flow is uniform along it: more only "
           "to make a large case, e.g. for the MPI benchmark)", lo=1),
     Param("wall_grading", 4.0, "1", "centre-to-wall cell size ratio", lo=1.0),
+    Param("initial_flow", "poiseuille", "", "start of the steady solve: the analytic profile (a warm start: "
+          "the solve then only corrects the discretisation error) or rest", choices=("poiseuille", "rest")),
     *SOLVER,
 ]
 
@@ -50,6 +52,12 @@ def execute(e, out_dir, launch):
         "wallGradingInv": 1.0 / e["wall_grading"], "U": e["U"], "np": launch.np,
         "decomposition": (1, launch.np, 1)})
     run_app(case, "blockMesh")
+    if e["initial_flow"] == "poiseuille":
+        # u(y) = 6 U y (H - y)/H^2 at the cell centres (the solver's fixed flow rate keeps U)
+        run_app(case, "postProcess", args=["-func", "writeCellCentres", "-time", "0"], log="writeCellCentres.0")
+        H = e["height"]
+        write_internal_field(case, "U", [(6 * e["U"] * c[1] * (H - c[1]) / H**2, 0.0, 0.0)
+                                         for c in read_internal_field(case, "C", "0")])
     run_solver(case, launch)
     run_app(case, "postProcess", args=["-func", "writeCellCentres", "-latestTime"], log="writeCellCentres")
     dp_ref, uc_ref = references.poiseuille_slot(e["mu"], e["U"], e["length"], e["height"])

@@ -149,6 +149,19 @@ def read_internal_field(case, name, time=None):
     return _read_list(path, text, m)
 
 
+def write_internal_field(case, name, values, time="0"):
+    """Set the internal field of an ASCII volVectorField (a uniform one, as the case templates
+    write it) to one (x, y, z) per cell: an initial field such as a warm start."""
+    path = Path(case) / time / name
+    text = path.read_text()
+    m = re.search(r"internalField\s+uniform\s+\([^)]*\)\s*;", text)
+    if not m:
+        raise RunFailed(f"{path}: no uniform internalField to replace")
+    body = "\n".join(f"({v[0]!r} {v[1]!r} {v[2]!r})" for v in values)
+    path.write_text(text[:m.start()] + f"internalField nonuniform List<vector> {len(values)}\n(\n{body}\n);"
+                    + text[m.end():])
+
+
 def read_patch_field(case, name, patch, time=None):
     """Values of an ASCII field on one boundary patch (a list of floats or of (x, y, z) tuples)."""
     time = time or latest_time(case)
