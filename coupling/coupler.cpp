@@ -217,9 +217,16 @@ void Coupler::exchange()
   const int M = static_cast<int>(apNormals_.size());
   for (int j = 0; j < m; ++j) {
     const int i = rest[j];
-    const double r = dem_.radius(i);
     deposited[j] = settings_.deposit && dem_.state(i) == IMMOBILISED;
-    if (centre[j].rank < 0 || deposited[j] || 2.0 * r <= settings_.apThreshold * centre[j].cellSize) continue;
+    if (centre[j].rank < 0 || deposited[j] || 2.0 * dem_.radius(i) <= settings_.apThreshold * centre[j].cellSize)
+      continue;
+    firstPoint[j] = 0;
+  }
+  // M points for each particle with auxiliary points (millions at 1e5 such particles: no regrowth)
+  points.reserve(static_cast<size_t>(M) * std::count_if(firstPoint.begin(), firstPoint.end(), [](int k) { return k == 0; }));
+  for (int j = 0; j < m; ++j) {
+    if (firstPoint[j] < 0) continue;
+    const double r = dem_.radius(rest[j]);
     firstPoint[j] = static_cast<int>(points.size());
     for (int a = 0; a < M; ++a) {
       const Vec3 &nm = apNormals_[a];

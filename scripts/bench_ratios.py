@@ -69,8 +69,11 @@ def main():
                 "scripts/filtration test -m bench -s -k coupling_cost")
     row("channelParticles 1e5, 160 cells: coupled run 1 rank / 2 ranks", f"{runs[1] / runs[2]:.2f}x", ">= 1.7x",
         runs[1] / runs[2] >= 1.7, bench)
-    big = [f"n_particles={N}", f"particle_diameter={D}", f"dem_steps={STEPS}", "intervals=20", "cells_along=250",
-           "cells=400", "steady_tolerance=1e-8"]
+    # 4 x 1.2-4.6 um cells: an interval of 1e-4 s moves the fastest particle 0.37 cells (limit 0.5);
+    # 1 um particles stay below the cells of the release band (no auxiliary points: 48 points each
+    # for 4 um particles would be most of the run), momentum feedback on though dilute
+    big = [f"n_particles={N}", "particle_diameter=1e-6", f"dem_steps={STEPS}", "dem_dt=2e-5", "intervals=20",
+           "cells_along=250", "cells=400", "steady_tolerance=1e-8", "momentum_feedback=on"]
     coupled = {np: fastest(args.repeats, lambda k, np=np: (
         run_scene("channelParticles", out / f"channel-1e5-cells-np{np}-{k}", big, np)["coupled_run_time_s"],))[0]
         for np in (1, 2)}
