@@ -166,8 +166,8 @@ void FixFiltrationDrag::growDrag()
 
 // One half kick h = dt/2. The per-particle properties are read through their contiguous storage
 // (property/atom arrays are one block) and everything of a particle is done in one visit: this
-// loop is most of a drag-only DEM step (no division, square root or call per particle on the
-// Stokes path). Integrates: the velocity is set (and with Initial the position moved, x += dt v),
+// loop is most of a drag-only DEM step (on the Stokes path one division, 1/beta, and no square
+// root or call per particle). Integrates: the velocity is set (and with Initial the position moved, x += dt v),
 // omega kicked by the torque as nve/sphere does; else the drag goes into f for nve/sphere, and
 // the next step's first half kick subtracts it (Initial) to recover the other forces.
 template <bool Integrates, bool Initial>
