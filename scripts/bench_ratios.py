@@ -8,6 +8,7 @@ fastest of its repeats, and each ratio is taken within this run):
              packaged LIGGGHTS moving the same particles (liggghts_input/in.channelNative), 1 and 2
              ranks                                                          target <= 1.5
   coupling   ns per particle per coupling and share of the coupled run there target <= 100 ns, 10 %
+             (both also at 1e6 particles, 1 rank)
   MPI        the same coupled run, 1 rank over 2, and the issue's case: 1e5 particles on a
              1e5-cell channel (250 x 400, warm-started clean solve), 1 rank over 2  target >= 1.7
              singleFibre and fibreArray (capture, d_p/d_c 4), 2 ranks over 1 target <= 1.1
@@ -67,6 +68,12 @@ def main():
                 "scripts/filtration test -m bench -s -k coupling_cost")
             row("coupling share of the coupled run (1e5, 5 steps)", f"{share:.1%}", "<= 10 %", share <= 0.10,
                 "scripts/filtration test -m bench -s -k coupling_cost")
+    # the second size: 1e6 particles (2 um: the same 2 % solid in the release band), 1 rank
+    coupled, native, ns, share, _ = dem_against_native(out / "million", 10 * N, D / 2, STEPS, INTERVALS, 1, args.repeats)
+    row("DEM step / packaged LIGGGHTS, 1e6 particles, 1 rank", f"{coupled / native:.2f}x", "<= 1.5x",
+        coupled / native <= 1.5, bench)
+    row("coupling, ns per particle per coupling (1e6, 5 steps)", f"{ns:.0f} ns", "<= 100 ns", ns <= 100, bench)
+    row("coupling share of the coupled run (1e6, 5 steps)", f"{share:.1%}", "<= 10 %", share <= 0.10, bench)
     row("channelParticles 1e5, 160 cells: coupled run 1 rank / 2 ranks", f"{runs[1] / runs[2]:.2f}x", ">= 1.7x",
         runs[1] / runs[2] >= 1.7, bench)
     # 4 x 1.2-4.6 um cells: an interval of 1e-4 s moves the fastest particle 0.37 cells (limit 0.5);
