@@ -148,7 +148,6 @@ std::vector<Coupler::PointSample> Coupler::resolve(const std::vector<PointQuery>
 
 void Coupler::exchange()
 {
-  dem_.bindProperties();
   const int n = dem_.nLocal();
   // The interval's forces act at the positions after steps 1..N: the fluid is sampled where the
   // particle will be at their middle, (N + 1)/2 steps on at its velocity (midpoint rule, second
@@ -342,10 +341,9 @@ void Coupler::advance()
 
 void Coupler::feedback()
 {
-  dem_.bindProperties();
   const double perInterval = 1.0 / (settings_.demStepsPerInterval * dem_.timestep());
   const double rho = fluid_.density();
-  const bool reynoldsDependent = settings_.law != DragLaw::stokes && settings_.law != DragLaw::none;
+  const bool reynoldsDependent = dragDependsOnRe(settings_.law);
   lastFluidForce_ = {0, 0, 0};
   depositChanged_ = false;
   // a particle sampled on this rank adds its source here at once; the others' records are sent
@@ -363,11 +361,12 @@ void Coupler::feedback()
     if (owner < 0) continue;                          // inserted during the interval: next time
     const Vec3 u = dem_.fluidVelocity(i), v = dem_.velocity(i);
     const double d = 2.0 * dem_.radius(i);
-    double correction = settings_.law == DragLaw::none ? 0.0 : 1.0;
+    double Re = 0.0;                                  // phi(Re) only where the law needs Re
     if (reynoldsDependent) {
       const double w2 = (u[0] - v[0]) * (u[0] - v[0]) + (u[1] - v[1]) * (u[1] - v[1]) + (u[2] - v[2]) * (u[2] - v[2]);
-      correction = dragCorrection(settings_.law, rho * std::sqrt(w2) * d / settings_.mu);
+      Re = rho * std::sqrt(w2) * d / settings_.mu;
     }
+    const double correction = dragCorrection(settings_.law, Re);
     const ParticleDrag item{cell, 3.0 * M_PI * settings_.mu * d * correction, u,
                             {J[0] * perInterval, J[1] * perInterval, J[2] * perInterval}};
     // with a deposit field, the resistance of immobilised particles is the Darcy term's

@@ -142,7 +142,6 @@ double *DemHost::missingProperty() const
 
 long DemHost::countMoving()
 {
-  bindProperties();
   long moving = 0, all = 0;
   for (int i = 0; i < nLocal(); ++i) moving += state(i) != IMMOBILISED;
   MPI_Allreduce(&moving, &all, 1, MPI_LONG, MPI_SUM, lmp_->world);

@@ -116,14 +116,14 @@ public:
   //  object {"NAME": value, ...} to path (rank 0).
   void writeVariables(const std::vector<std::string> &names, const std::string &path,
                       const std::vector<std::pair<std::string, double>> &extra = {});
-  //- Bind the per-atom arrays and coupling properties again (done after every command, run and
-  //  deck; fixes may be redefined between runs). The accessors then cost no search.
-  void bindProperties();
 
 private:
   LAMMPS_NS::LAMMPS *lmp_;
   bool setUp_ = false;                      // the last run's set-up still holds
   void execute(const std::string &line);
+  //- Bind the per-atom arrays and coupling properties again, after every command, run and deck
+  //  (LIGGGHTS moves arrays as it grows them; fixes may be redefined between runs)
+  void bindProperties();
   double *property(const char *name, int ncomponents) const;   // its contiguous values, or null
   double *required(double *p) const { return p ? p : missingProperty(); }
   [[noreturn]] double *missingProperty() const;

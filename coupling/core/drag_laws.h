@@ -62,6 +62,9 @@ inline double dragCorrection(DragLaw law, double Re)
   return 1.0;
 }
 
+//- phi depends on Re (all laws but none and stokes): a caller can skip the square root for Re
+inline bool dragDependsOnRe(DragLaw law) { return law != DragLaw::none && law != DragLaw::stokes; }
+
 //- Re of the law's upward jumps. A steady force F with phi_below 3 pi mu d w_s < F < phi_above
 //  3 pi mu d w_s (w_s the jump's relative speed) is balanced by no relative speed on either side:
 //  the particle holds at the jump (Filippov), see fix filtration/drag.

@@ -71,7 +71,9 @@ FixFiltrationDrag::FixFiltrationDrag(LAMMPS *lmp, int narg, char **arg)
   if (integrates && !atom->sphere_flag) error->all(FLERR, "fix filtration/drag integrate yes needs atom_style granular (sphere)");
   time_integrate = integrates ? 1 : 0;
   buoyant = g_buoyancy[0] != 0.0 || g_buoyancy[1] != 0.0 || g_buoyancy[2] != 0.0;
-  reynoldsDependent = law != Filtration::DragLaw::stokes && law != Filtration::DragLaw::none;
+  reynoldsDependent = Filtration::dragDependsOnRe(law);
+  // buoyancy -rho_f V g = -(rho_f pi/6 g) d^3
+  for (int k = 0; k < 3; ++k) buoyancyPerD3[k] = -rho_f * M_PI / 6.0 * g_buoyancy[k];
   for (double Re_s : Filtration::dragJumps(law))
     jumps.push_back({Re_s, Filtration::dragCorrection(law, Re_s * (1.0 - 1e-12)), Filtration::dragCorrection(law, Re_s)});
   vector_flag = 1;
@@ -193,10 +195,7 @@ void FixFiltrationDrag::halfStep()
   // immobilised particles are looked up only where the state fix holds some on this rank
   const double *__restrict state_atom = state && (!contacts || contacts->heldOnRank() > 0) ? state->vector_atom : NULL;
   const bool everyAtom = groupbit == 1;          // group all: no mask test
-  const double stokes_per_d = law == Filtration::DragLaw::none ? 0.0 : 3.0 * M_PI * mu;
-  // buoyancy -rho_f V g = -(rho_f pi/6 g) d^3; nve/sphere's rotation factor (I = 0.4 m r^2, 0.5 for discs)
-  double buoyancy_per_d3[3];
-  for (int k = 0; k < 3; ++k) buoyancy_per_d3[k] = buoyant ? -rho_f * M_PI / 6.0 * g_buoyancy[k] : 0.0;
+  // nve/sphere's rotation factor (I = 0.4 m r^2, 0.5 for discs)
   const double dtfrot = 0.5 * dt * force->ftm2v / (domain->dimension == 2 ? 0.5 : 0.4);
   double max_wd2 = 0.0;                          // the largest (|u_f - v| d)^2: Re = rho_f/mu sqrt of it
   for (int i = 0; i < nlocal; ++i) {
@@ -208,15 +207,14 @@ void FixFiltrationDrag::halfStep()
     for (int k = 0; k < 3; ++k) {
       uf[k] = flowScale * (U ? U[3 * i + k] : u_uniform[k]);
       // forces this fix adds besides drag: the coupling layer's fluid force, buoyancy
-      Fextra[k] = (Fp ? Fp[3 * i + k] : 0.0) + buoyancy_per_d3[k] * d3;
+      Fextra[k] = (Fp ? Fp[3 * i + k] : 0.0) + buoyancyPerD3[k] * d3;
       const double Fo = fi[k] - (!Integrates && Initial ? drag_of[3 * i + k] : 0.0);   // other forces of the step
       Fall[k] = Fo + Fextra[k];
       rel[k] = uf[k] - vi[k];
     }
     const double wd2 = (rel[0] * rel[0] + rel[1] * rel[1] + rel[2] * rel[2]) * d * d;
     max_wd2 = std::max(max_wd2, wd2);
-    // beta = 3 pi mu d phi(Re) (dragCoefficientOf, from the velocities at hand)
-    const double beta = stokes_per_d * d * (reynoldsDependent ? Filtration::dragCorrection(law, rho_f / mu * std::sqrt(wd2)) : 1.0);
+    const double beta = betaOf(d, wd2);
     const bool held = state_atom && state_atom[i] == Filtration::IMMOBILISED;
     double Fdrag[3] = {0.0, 0.0, 0.0}, vnew[3] = {vi[0], vi[1], vi[2]};
     if (held) {
@@ -293,15 +291,11 @@ void FixFiltrationDrag::fluidVelocityOf(int i, double *uf) const
   for (int k = 0; k < 3; ++k) uf[k] = flowScale * u[k];
 }
 
-double FixFiltrationDrag::dragCoefficientOf(int i, const double *uf, double *wd2) const
+double FixFiltrationDrag::dragCoefficientOf(int i, const double *uf) const
 {
   const double *v = atom->v[i], d = 2.0 * atom->radius[i];
   const double w2 = (uf[0] - v[0]) * (uf[0] - v[0]) + (uf[1] - v[1]) * (uf[1] - v[1]) + (uf[2] - v[2]) * (uf[2] - v[2]);
-  if (wd2) *wd2 = w2 * d * d;
-  const double stokes = 3.0 * M_PI * mu * d;
-  // a law without Re (Stokes, none) needs no square root per particle
-  if (!reynoldsDependent) return law == Filtration::DragLaw::none ? 0.0 : stokes;
-  return stokes * Filtration::dragCorrection(law, rho_f / mu * std::sqrt(w2) * d);
+  return betaOf(d, w2 * d * d);
 }
 
 void FixFiltrationDrag::otherFluidForce(int i, double *F) const
@@ -309,8 +303,8 @@ void FixFiltrationDrag::otherFluidForce(int i, double *F) const
   const double *Fp = coupled ? fluidForce->array_atom[i] : NULL;   // the coupling layer's pressure force
   for (int k = 0; k < 3; ++k) F[k] = Fp ? Fp[k] : 0.0;
   if (!buoyant) return;
-  const double d = 2.0 * atom->radius[i], volume = M_PI / 6.0 * d * d * d;
-  for (int k = 0; k < 3; ++k) F[k] -= rho_f * volume * g_buoyancy[k];
+  const double d = 2.0 * atom->radius[i];
+  for (int k = 0; k < 3; ++k) F[k] += buoyancyPerD3[k] * d * d * d;
 }
 
 Filtration::StepRelaxation FixFiltrationDrag::freeStep(int i, double dt) const

@@ -98,8 +98,15 @@ private:
   template <bool Integrates, bool Initial> void halfStep();
   void growDrag();
   void checkSingleIntegrator();
-  //- beta = 3 pi mu d phi(Re) of local atom i; wd2: (|u_f - v| d)^2, for the largest Re
-  double dragCoefficientOf(int i, const double *uf, double *wd2 = nullptr) const;
+  //- beta = 3 pi mu d phi(Re) of local atom i in the fluid velocity uf
+  double dragCoefficientOf(int i, const double *uf) const;
+  //- beta of a sphere of diameter d at (|u_f - v| d)^2 = wd2 (a law without Re: no square root)
+  double betaOf(double d, double wd2) const
+  {
+    const double stokes = law == Filtration::DragLaw::none ? 0.0 : 3.0 * M_PI * mu * d;
+    return reynoldsDependent ? stokes * Filtration::dragCorrection(law, rho_f / mu * std::sqrt(wd2)) : stokes;
+  }
+  double buoyancyPerD3[3] = {0.0, 0.0, 0.0};   // buoyancy over d^3, -rho_f pi/6 g [kg/m^3 m/s^2]
   bool buoyant = false;                  // g_buoyancy is not zero
   bool reynoldsDependent = true;         // phi depends on Re (all laws but stokes and none)
   void fluidVelocityOf(int i, double *uf) const;
