@@ -52,19 +52,20 @@ def rerun_with_allrun(folder, copy, timeout=600):
     return json.loads((Path(copy) / "results.json").read_text())
 
 
-def assert_same_results(recorded, rerun, recorded_dir, rerun_dir):
-    """Every output of the recorded run but the measured costs (outputs.Output.cost) and the
-    provenance is the re-run's, to the bit: the same inputs through the same binaries. Paths are
-    compared with the folder's own path taken out."""
+def assert_same_results(recorded, rerun, recorded_dir, rerun_dir, ignore=()):
+    """Every output of the recorded run but the measured costs (outputs.Output.cost), the
+    provenance and the keys in ignore (e.g. np for a run on more ranks) is the re-run's, to the
+    bit: the same inputs through the same binaries. Paths are compared with the folder's own path
+    taken out."""
     from filtration_tools import cases, outputs
-    costs = {o.name for o in outputs.declared(cases.get(recorded["case"])) if o.cost} | {"provenance"}
+    costs = {o.name for o in outputs.declared(cases.get(recorded["case"])) if o.cost} | {"provenance", *ignore}
 
     def neutral(value, folder):
         return json.loads(json.dumps(value).replace(str(Path(folder).resolve()), "@RUN@"))
 
     differ = [k for k in set(recorded) | set(rerun) if k not in costs
               and neutral(recorded.get(k), recorded_dir) != neutral(rerun.get(k), rerun_dir)]
-    assert not differ, "the Allrun re-run differs in " + ", ".join(
+    assert not differ, "the re-run differs in " + ", ".join(
         f"{k}: {str(recorded.get(k))[:80]} vs {str(rerun.get(k))[:80]}" for k in sorted(differ))
 
 

@@ -21,7 +21,7 @@ import time
 from pathlib import Path
 
 import pytest
-from conftest import run_case, run_launcher
+from conftest import assert_same_results, run_case, run_launcher
 
 from filtration_tools import references
 from filtration_tools.cases.deposit_census import read_dump
@@ -141,6 +141,23 @@ def test_dense_stream_agglomerates(tmp_path, check, model):
     # no deposit alone on the fibre outlives its balance: where friction cannot hold it
     # (tan(phi) > eta) and the drag beats F_stick, the model must have released it
     check(f"{model} dense: lone deposits on the fibre above their F_stick balance", 0, dense["free_above_balance"], 0)
+
+
+@pytest.mark.e2e
+@pytest.mark.mpi
+def test_two_ranks_give_the_same_deposit(tmp_path, check):
+    """The dense stream with the fibre model on 2 ranks cut at y = 0 (the deck's `processors 1 * 1`):
+    the cut runs along the stagnation line, so the deposit's contact sets straddle it and the
+    ghosts' states must be current before the forces. Every output equals 1 rank's to the bit
+    (the solver's counts too: a set shared by both ranks is counted once). Sending the ghost states
+    only after the forces gave 82 captured and 14 blown off against 76 and 46."""
+    one = run_case("agglomeration", tmp_path / "np1")
+    two = run_case("agglomeration", tmp_path / "np2", np=2)
+    for key in ("captured", "agglomerated", "blown_off", "blow_offs", "contact_sets"):
+        check(f"2 ranks against 1: {key}", one[key], two[key], 0)
+    assert_same_results(one, two, tmp_path / "np1", tmp_path / "np2", ignore=("np",))
+    check_conserved(two, check, "2 ranks")
+    print(f"  wall time 1 rank {one['wall_time_s']:.2f} s, 2 ranks {two['wall_time_s']:.2f} s")
 
 
 @pytest.mark.e2e

@@ -67,8 +67,12 @@ void ContactSolver::solveSet(const std::vector<ParticleStep> &particles, std::ve
                              const std::vector<int> &index_i, const std::vector<int> &index_j,
                              std::vector<ParticleResult> &results)
 {
+  const SolverStats before = stats_;
   ++stats_.components;
   SetSolve(*this, particles, contacts, members, set_contacts, index_i, index_j).run(results);
+  // a set shared between ranks is solved by each of them: only the owner of its lowest tag
+  // (members[0], particles being sorted by tag) counts it, so the sums over ranks are 1 rank's
+  if (!particles[members[0]].reports) stats_ = before;
 }
 
 }  // namespace Filtration

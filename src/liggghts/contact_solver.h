@@ -48,6 +48,8 @@ struct ParticleStep
   double decay = 1.0;        // exp(-dt/tau): part of a velocity change at the start left at the end
   bool held_before = false;  // immobilised at the start of the step
   int captured_by = 0;       // type of the surface that immobilised it (kept while it stays held)
+  bool reports = true;       // this rank counts the statistics of a set whose lowest tag this is (false:
+                             // a particle of a set shared between ranks that another rank owns)
 };
 
 struct ContactStep

@@ -165,7 +165,12 @@ void FixFiltrationState::gatherShared(std::vector<ParticleStep> &own_particles, 
   std::vector<double> all_p(tp), all_c(tc);
   MPI_Allgatherv(send_p.data(), mine[0], MPI_DOUBLE, all_p.data(), cp.data(), dp.data(), MPI_DOUBLE, world);
   MPI_Allgatherv(send_c.data(), mine[1], MPI_DOUBLE, all_c.data(), cc.data(), dc.data(), MPI_DOUBLE, world);
-  for (int k = 0; k < tp; k += PARTICLE_DOUBLES) own_particles.push_back(unpackParticle(&all_p[k]));
+  for (int k = 0; k < tp; k += PARTICLE_DOUBLES) {
+    ParticleStep p = unpackParticle(&all_p[k]);
+    const int m = atom->map(static_cast<int>(p.tag));
+    p.reports = m >= 0 && m < nlocal;  // counted by its owner alone
+    own_particles.push_back(p);
+  }
   std::vector<ContactStep> gathered;
   for (int k = 0; k < tc; k += CONTACT_DOUBLES) gathered.push_back(unpackContact(&all_c[k]));
   std::stable_sort(gathered.begin(), gathered.end(), keyLess);

@@ -168,6 +168,32 @@ TEST(ContactSolver, StuckParticleReleasedAboveBarrier)
   }
 }
 
+// A set shared between ranks is solved by each of them (fix filtration/state): the statistics
+// count it on the rank owning its lowest tag alone, so their sums over ranks are one rank's.
+TEST(ContactSolver, SharedSetCountedByTheOwnerOfItsLowestTag)
+{
+  const double m = 1e-12, beta = 3e-7, dt = 1e4 * m / beta, eta = 0.3, N = 1e-10, fstick = 1e-9;
+  const double F[3] = {1.01 * fstick, 0, -N}, n[3] = {1, 0, 0};
+  long releases[2] = {0, 0}, sets[2] = {0, 0};
+  for (int owner = 0; owner < 2; ++owner) {  // the rank owning tag 1, then the rank owning tag 2
+    Particle a{1, m, beta, {0, 0, 0}}, b{2, m, beta, {0, 0, 0}};
+    std::vector<ParticleStep> ps = {stepOf(a, ZERO, F, dt, true), stepOf(b, ZERO, F, dt, true)};
+    ps[0].reports = owner == 0;
+    ps[1].reports = owner == 1;
+    std::vector<ContactStep> cs = {wall(1, 0, 0, -1, FIBRE, eta, fstick), pair(1, 2, n, FRICTIONLESS)};
+    cs[0].stuck = true;
+    ContactSolver solver;
+    std::vector<ParticleResult> res;
+    solver.solve(ps, cs, res);
+    EXPECT_FALSE(cs[0].stuck);  // both ranks release the contact: the same result
+    releases[owner] = solver.stats().releases;
+    sets[owner] = solver.stats().components;
+  }
+  EXPECT_EQ(releases[0] + releases[1], 1);
+  EXPECT_EQ(sets[0] + sets[1], 1);
+  EXPECT_EQ(releases[0], 1);
+}
+
 // Impacts: the normal velocity reverses with E in the inertial limit, then relaxes over the step
 // (impulse at the start of the step); an overdamped particle does not rebound.
 TEST(ContactSolver, WallImpactRebound)
