@@ -96,6 +96,47 @@ def test_terminal_velocity_at_law_fixed_point(tmp_path, check, law, Re):
     check(f"{law} terminal velocity at Re={Re:g} [m/s]", -vt, thermo_rows(out)[-1][2], 1e-6, rel=True)
 
 
+# Each empirical law against the standard drag curve (references.standard_drag_coefficient, Clift,
+# Grace & Weber 1978) over the Re range it was published for: (lowest, highest) deviation
+# C_D(law)/C_D(curve) - 1 of the published formula over that range on a grid of 400 Re (where:
+# stokes -1.74 % at Re 0.1, i.e. Oseen's 3 Re/16; schillerNaumann -4.6 % at Re 20, +5.3 % at 258;
+# abraham -4.5 % at 5000, +8.9 % at 1.2; turtonLevenspiel -7.0 % at 1.5e5, +4.6 % at 257),
+# rounded outwards to 0.5 %. These bands are the fits' own scatter about the curve, not a
+# numerical tolerance: the settling below measures the C++ law through fix filtration/drag to
+# 1e-6, so a law that leaves its band has changed (a 10 % error at low Re leaves every band).
+# paperPrinted (-27 % at 1.4e5, +10 % at 0.8) is not a fit of this curve and is left out.
+STANDARD_CURVE_BANDS = {"stokes": ((0.01, 0.1), (-0.02, 0.0)),
+                        "schillerNaumann": ((0.1, 1.0, 10.0, 100.0, 500.0), (-0.05, 0.055)),
+                        "abraham": ((0.1, 1.0, 10.0, 100.0, 1000.0, 4000.0), (-0.045, 0.09)),
+                        "turtonLevenspiel": ((0.1, 1.0, 10.0, 100.0, 1000.0, 1e4, 1e5), (-0.075, 0.05))}
+
+
+@pytest.mark.validate
+@pytest.mark.parametrize("law", sorted(STANDARD_CURVE_BANDS))
+def test_drag_law_follows_the_standard_drag_curve(tmp_path, check, law):
+    """Settling at a gravity chosen from the standard curve for each Re: the terminal speed w
+    gives the law's C_D = 4 (rho_p - rho_f) g d / (3 rho_f w^2) at Re = rho_f w d / mu, which must
+    lie in the law's band about the curve at that Re (the C++ law of coupling/core/drag_laws.h,
+    not the Python mirror)."""
+    d = 1e-3
+    points, (low, high) = STANDARD_CURVE_BANDS[law]
+    for target in points:
+        vt = target * MU / (RHO_F * d)
+        cd = references.standard_drag_coefficient(target)
+        g = 3 * RHO_F * vt * vt * cd / (4 * (RHO_P - RHO_F) * d)
+        tau = RHO_P * d * d / (18 * MU * cd * target / 24)
+        text = deck(5 * tau, 400, law=law, U=0.0, g=g, every=400, d=d).replace(
+            "thermo {every}".format(every=400), "thermo 400\nthermo_modify format float %.15g")
+        rc, out, _ = run_deck(tmp_path / f"Re{target:g}", text)
+        assert rc == 0, out[-2000:]
+        w = -thermo_rows(out)[-1][2]
+        Re = RHO_F * w * d / MU
+        measured = 4 * (RHO_P - RHO_F) * g * d / (3 * RHO_F * w * w)
+        deviation = measured / references.standard_drag_coefficient(Re) - 1
+        check(f"{law}: C_D / standard curve - 1 at Re {Re:.4g}, band [{low:+.3f}, {high:+.3f}]",
+              0.5 * (low + high), deviation, 0.5 * (high - low))
+
+
 @pytest.mark.validate
 @pytest.mark.parametrize("ratio", [0.3, 1.0, 3.0, 100.0])
 def test_settling_holds_at_the_drag_jump(tmp_path, check, ratio):

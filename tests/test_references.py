@@ -144,3 +144,18 @@ def test_glide_stop_sine_against_its_small_kappa_expansion(eta, check):
          for k in (1e-3, 1e-4)}
     check(f"eta {eta}: order of the difference over kappa 1e-3 -> 1e-4", 2.0, math.log10(r[1e-3] / r[1e-4]), 0.05)
     check(f"eta {eta}: |difference| / kappa^2 at kappa 1e-4 (below 1)", 0.5, abs(r[1e-4]) / 1e-8, 0.5)
+
+
+@pytest.mark.unit
+def test_standard_drag_curve_joins_and_tends_to_oseen(check):
+    """Clift, Grace & Weber's piecewise standard curve: each piece is a fit over its own range, so
+    a mistyped coefficient opens a gap at a join (the published pieces meet within 0.8 %, the
+    largest gap at Re 20), and the first piece must tend to Oseen's exact 24/Re (1 + 3 Re/16) as
+    Re -> 0: at Re 0.01 the next term, Proudman & Pearson's (9/160) Re^2 ln(Re/2), is -3e-5."""
+    for Re in ref.STANDARD_DRAG_CURVE_JOINS:
+        below, above = ref.standard_drag_coefficient(Re * (1 - 1e-12)), ref.standard_drag_coefficient(Re * (1 + 1e-12))
+        check(f"standard drag curve: pieces at Re {Re:g}", below, above, 0.008, rel=True)
+    oseen = 24 / 0.01 * (1 + 3 * 0.01 / 16)
+    check("standard drag curve at Re 0.01 against Oseen", oseen, ref.standard_drag_coefficient(0.01), 1e-4, rel=True)
+    with pytest.raises(ValueError, match="outside"):
+        ref.standard_drag_coefficient(1e6)

@@ -23,6 +23,7 @@ from .capture import (  # noqa: F401
 )
 from .flows import (  # noqa: F401
     DRAG_LAWS,
+    STANDARD_DRAG_CURVE_JOINS,
     ZICK_HOMSY_CUBIC,
     brinkman_slot,
     darcy_pressure_drop,
@@ -43,6 +44,7 @@ from .flows import (  # noqa: F401
     square_array_cell_side,
     square_array_exact_pressure_drop,
     square_array_pressure_drop,
+    standard_drag_coefficient,
     van_der_hoef_drag,
     zick_homsy_cubic_drag,
 )

@@ -38,6 +38,31 @@ def drag_correction(law: str, Re: float) -> float:
     raise ValueError(f"unknown drag law '{law}'; valid laws: {', '.join(DRAG_LAWS)}")
 
 
+def standard_drag_coefficient(Re: float) -> float:
+    """The standard drag curve of a rigid sphere, C_D(Re) for 0.01 <= Re <= 3.38e5: the piecewise
+    fit to the experimental data recommended by Clift, Grace & Weber (Bubbles, Drops, and Particles,
+    1978, Table 5.2), w = log10 Re. The pieces join to within 0.8 % at their ends, and the first
+    tends to Oseen's 24/Re (1 + 3 Re/16) as Re -> 0 (both checked in tests/test_references.py).
+    An experimental reference for the empirical drag laws above, which are fits to the same data."""
+    if not 0.01 <= Re <= 3.38e5:
+        raise ValueError(f"standard drag curve: Re {Re:g} outside [0.01, 3.38e5]")
+    w = math.log10(Re)
+    if Re <= 20.0:
+        return 24.0 / Re * (1.0 + 0.1315 * Re ** (0.82 - 0.05 * w))
+    if Re <= 260.0:
+        return 24.0 / Re * (1.0 + 0.1935 * Re**0.6305)
+    if Re <= 1.5e3:
+        return 10.0 ** (1.6435 - 1.1242 * w + 0.1558 * w * w)
+    if Re <= 1.2e4:
+        return 10.0 ** (-2.4571 + 2.5558 * w - 0.9295 * w * w + 0.1049 * w**3)
+    if Re <= 4.4e4:
+        return 10.0 ** (-1.9181 + 0.6370 * w - 0.0636 * w * w)
+    return 10.0 ** (-4.3390 + 1.5809 * w - 0.1546 * w * w)
+
+
+STANDARD_DRAG_CURVE_JOINS = (20.0, 260.0, 1.5e3, 1.2e4, 4.4e4)
+
+
 # --- fluid forces on a sphere ------------------------------------------------------------------
 
 def faxen_velocity(u_centre: float, laplacian_u: float, diameter: float) -> float:
