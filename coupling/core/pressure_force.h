@@ -7,15 +7,18 @@
    which vanishes in creeping flow, where grad p = mu lap u. Models:
 
      none               F = 0
-     paper              F = -A_hp sum_i (p_i - p_mean) n_i - V G   (Eq. 22-24; auxiliary-point
-                        particles only): the pressure part alone, about -V mu lap u in creeping
-                        flow, which makes large particles slip and pushes them off stagnation points
+     paper              F = -A_hp sum_i (P_i - P_mean) n_i   (Eq. 22-24; auxiliary-point particles
+                        only), P_i = p_i + r G.n_i the whole pressure at the point, the mean
+                        gradient's part included: the pressure part alone, about -V mu lap u in
+                        creeping flow, which makes large particles slip and pushes them off
+                        stagnation points
      undisturbedStress  F = V <f>,  f = -grad p + mu lap u - G, the undisturbed flow's stress
                         divergence averaged over the auxiliary points in the fluid (the centre
                         sample for small particles or when none lies in the fluid): pressure and
                         viscous parts together, so about zero in creeping flow (the default)
    G is the mean pressure gradient a periodic case drives its flow with (rho g_p of fixedFlowRate),
-   which the periodic pressure p does not hold.
+   which the periodic pressure p does not hold. In `paper` it enters through the points like the
+   rest of the pressure (so -V G exactly where sum n n^T = M/3 I, M a multiple of 24 or M = 6).
 
    Points of a particle touching a wall lie in the solid. In `paper` each such point takes the
    pressure of a linear field through the centre and its antipode, p(n) = 2 p_c - p(-n), so the
@@ -49,17 +52,17 @@ inline PressureForce pressureForceFromName(const std::string &name)
 { return modelFromName(pressureForceNames(), name, "pressure force model", "models"); }
 
 //- Eq. 22-24 on the auxiliary points: normals n_i with their antipodes (auxiliaryPointAntipodes),
-//  pressures p_i where inFluid[i], the centre pressure pc; plus the mean gradient's -V G.
+//  pressures p_i where inFluid[i], the centre pressure pc, the mean gradient G (the pressure
+//  r G.n_i it adds at point i, relative to the centre, goes into the same sum).
 inline Vec3 paperPressureForce(double r, const std::vector<Vec3> &n, const std::vector<int> &antipode,
                                const std::vector<double> &p, const std::vector<char> &inFluid, double pc, const Vec3 &G)
 {
-  std::vector<double> filled(n.size());
-  for (size_t i = 0; i < n.size(); ++i)
-    filled[i] = inFluid[i] ? p[i] : inFluid[antipode[i]] ? 2.0 * pc - p[antipode[i]] : pc;
-  Vec3 F = auxiliaryPointPressureForce(r, n, filled);
-  const double V = 4.0 / 3.0 * M_PI * r * r * r;
-  for (int k = 0; k < 3; ++k) F[k] -= V * G[k];
-  return F;
+  std::vector<double> whole(n.size());
+  for (size_t i = 0; i < n.size(); ++i) {
+    const double sampled = inFluid[i] ? p[i] : inFluid[antipode[i]] ? 2.0 * pc - p[antipode[i]] : pc;
+    whole[i] = sampled + r * (G[0] * n[i][0] + G[1] * n[i][1] + G[2] * n[i][2]);
+  }
+  return auxiliaryPointPressureForce(r, n, whole);
 }
 
 //- V f: the stress divergence f sampled at the particle's centre alone.
