@@ -11,7 +11,8 @@ from filtration_tools import references
 MU, RHO_F, RHO_P, D = 0.05, 850.0, 2500.0, 1.0e-5
 TAU = RHO_P * D * D / (18 * MU)                      # Stokes relaxation time, 2.8e-6 s here
 
-DECK = deck_header(ntypes=1, boundary="p p p", half_size=1.0) + """pair_style none
+BOX = 2.0                                            # periodic cube of side 2 m
+DECK = deck_header(ntypes=1, boundary="p p p", half_size=0.5 * BOX) + """pair_style none
 create_atoms 1 single 0 0 0 units box
 set atom 1 diameter {d} density {rho_p}
 velocity all set 0 0 0 units box
@@ -137,17 +138,29 @@ def test_drag_law_follows_the_standard_drag_curve(tmp_path, check, law):
               0.5 * (low + high), deviation, 0.5 * (high - low))
 
 
+def jump_gravity(jump, d):
+    """Gravity whose force lies between the drags just below and just above the jump at Re `jump`:
+    at Re 4 the force of Stokes' terminal Re 5 (phi 1 below, 1.49 above); at Re 6000 the geometric
+    mean of Abraham's and Turton-Levenspiel's drags there (phi 90.6 below, 10 % more above)."""
+    if jump == 4.0:
+        return fixed_point_gravity(lambda Re: 1.0, 5.0, d)[0]
+    mean = math.sqrt(references.drag_correction("abraham", jump) * references.drag_correction("turtonLevenspiel", jump))
+    return fixed_point_gravity(lambda Re: mean, jump, d)[0]
+
+
 @pytest.mark.validate
 @pytest.mark.parametrize("ratio", [0.3, 1.0, 3.0, 100.0])
-def test_settling_holds_at_the_drag_jump(tmp_path, check, ratio):
-    """paperSwitch jumps upwards at Re 4 (phi 1 -> 1.49). Gravity whose Stokes terminal Re is 5
-    lies between the drags just below and just above the jump: no speed balances it, and the
-    particle must hold at Re 4 (Filippov). Without that the two laws alternated step by step:
-    Re 4.25 at dt/tau 1, 4.64 at 3 and the Stokes 5.00 at 100 (positions). Checked on the velocity
-    at the end and on the displacement over the last steps, within 1e-6 of Re 4."""
-    d = 1e-3
-    g, _ = fixed_point_gravity(lambda Re: 1.0, 5.0, d)
-    tau = RHO_P * d * d / (18 * MU)
+@pytest.mark.parametrize("jump, d", [(4.0, 1e-3), (6000.0, 1e-4)])
+def test_settling_holds_at_the_drag_jump(tmp_path, check, ratio, jump, d):
+    """paperSwitch jumps upwards at Re 4 (phi 1 -> 1.49) and at Re 6000 (Abraham -> Turton-
+    Levenspiel, +10 %). Gravity between the drags just below and just above a jump: no speed
+    balances it, and the particle must hold at the jump (Filippov). Without that the two laws
+    alternated step by step: at Re 4, Re 4.25 at dt/tau 1, 4.64 at 3 and the Stokes 5.00 at 100
+    (positions). Checked on the velocity at the end and on the displacement over the last steps,
+    within 1e-6 of the jump's Re (tau: the relaxation time just below the jump; d 0.1 mm at Re
+    6000 so that a step moves less than the periodic box)."""
+    g = jump_gravity(jump, d)
+    tau = RHO_P * d * d / (18 * MU * references.drag_correction("paperSwitch", jump * (1 - 1e-9)))
     dt, steps = ratio * tau, max(400, int(60 / ratio))
     text = deck(dt, steps, law="paperSwitch", U=0.0, g=g, every=1, d=d)
     text = text.replace("variable vy equal vy[1]", "variable vy equal vy[1]\nvariable py equal y[1]")
@@ -158,12 +171,15 @@ def test_settling_holds_at_the_drag_jump(tmp_path, check, ratio):
     rows = [tuple(map(float, m.groups())) for m in
             re.finditer(r"^\s*(\d+)\s+(\S+)\s+(\S+)\s+(\S+)\s*$", out, re.M)]
     to_re = RHO_F * d / MU
-    check(f"terminal Re at the Re 4 jump (velocity), dt/tau={ratio:g}", 4.0, -rows[-1][2] * to_re, 4e-6)
-    w_s = 4.0 * MU / (RHO_F * d)
+    check(f"terminal Re at the Re {jump:g} jump (velocity), dt/tau={ratio:g}", jump, -rows[-1][2] * to_re,
+          1e-6 * jump)
+    w_s = jump * MU / (RHO_F * d)
     window = max(1, min(len(rows) // 2, int(0.5 / (w_s * dt))))   # less than half the periodic box
     k = len(rows) - 1 - window
-    speed = -(rows[-1][3] - rows[k][3]) / ((rows[-1][0] - rows[k][0]) * dt)
-    check(f"terminal Re at the Re 4 jump (displacement), dt/tau={ratio:g}", 4.0, speed * to_re, 4e-6)
+    shift = rows[-1][3] - rows[k][3]
+    shift -= BOX * round(shift / BOX)                                # the particle may wrap round the box
+    speed = -shift / ((rows[-1][0] - rows[k][0]) * dt)
+    check(f"terminal Re at the Re {jump:g} jump (displacement), dt/tau={ratio:g}", jump, speed * to_re, 1e-6 * jump)
 
 
 @pytest.mark.unit

@@ -85,9 +85,11 @@ FixFiltrationDrag::FixFiltrationDrag(LAMMPS *lmp, int narg, char **arg)
   reynoldsDependent = Filtration::dragDependsOnRe(law);
   // buoyancy -rho_f V g = -(rho_f pi/6 g) d^3
   for (int k = 0; k < 3; ++k) buoyancyPerD3[k] = -rho_f * M_PI / 6.0 * g_buoyancy[k];
+  // the corrections on either side of the jump (its own Re may belong to either: paperSwitch's
+  // Abraham includes Re 6000, so taking the upper side there at Re_s itself would give no jump)
   for (double Re_s : Filtration::dragJumps(law))
-    jumps.push_back(
-        {Re_s, Filtration::dragCorrection(law, Re_s * (1.0 - 1e-12)), Filtration::dragCorrection(law, Re_s)});
+    jumps.push_back({Re_s, Filtration::dragCorrection(law, Re_s * (1.0 - 1e-12)),
+                     Filtration::dragCorrection(law, Re_s * (1.0 + 1e-12))});
   vector_flag = 1;
   size_vector = 1;
   global_freq = 1;
