@@ -7,32 +7,65 @@ import pytest
 from filtration_tools import references as ref
 
 
+def cell_operator(g, r, h):
+    """L g = g'' + g'/r - g/r^2 by central differences of step h: psi = g(r) sin(theta) has
+    lap psi = (L g) sin(theta), so L L g = 0 is the biharmonic (Stokes) equation."""
+    return (g(r + h) - 2 * g(r) + g(r - h)) / h**2 + (g(r + h) - g(r - h)) / (2 * h * r) - g(r) / r**2
+
+
 @pytest.mark.unit
-@pytest.mark.parametrize("alpha, R, published", [(0.05, 0.1, 0.01115), (0.05, 0.2, 0.04194),
-                                                  (0.1, 0.1, 0.01681), (0.1, 0.2, 0.06299)])
-def test_kuwabara_interception(check, alpha, R, published):
-    """E_R = [2(1+R)ln(1+R) - (1-a)(1+R) + (1-a/2)/(1+R) - (a/2)(1+R)^3]/(2 Ku)."""
-    closed_form = (2 * (1 + R) * math.log(1 + R) - (1 - alpha) * (1 + R) + (1 - alpha / 2) / (1 + R)
-                   - alpha / 2 * (1 + R) ** 3) / (2 * ref.kuwabara_factor(alpha))
-    check(f"E_R closed form alpha={alpha} R={R}", closed_form, ref.interception_efficiency(alpha, R), 1e-14,
-          rel=True)
-    check(f"E_R vs published alpha={alpha} R={R}", published, ref.interception_efficiency(alpha, R), 5e-4,
-          rel=True)
+@pytest.mark.parametrize("alpha", [0.01, 0.1])
+def test_kuwabara_stream_function_solves_the_cell_problem(check, alpha):
+    """psi = U a f(r) sin(theta) (a = U = 1) against the problem that defines Kuwabara's cell
+    (Kuwabara 1959), checked by finite differences, not by its own algebra: Stokes flow, L L f = 0
+    in 1 < r < b (step 5e-3: truncation 1.5e-5 and round-off 3e-4 of the fourth derivative, hence
+    1e-3 of it); no slip on the fibre, f(1) = f'(1) = 0; the uniform flow's stream function on the
+    cell boundary, f(b) = b, and Kuwabara's zero vorticity there, L f(b) = 0 (1e-6 of L f inside).
+    Four conditions fix the four constants of the biharmonic f, so a wrong coefficient fails one.
+    Also the derivative kuwabara_df against a central difference of f."""
+    def f(r):
+        return ref.kuwabara_f(r, alpha)
+    b, h = alpha ** -0.5, 5e-3
+    for r in (1.3, 2.0, 0.5 * (1 + b)):
+        fourth = abs((f(r + 2 * h) - 4 * f(r + h) + 6 * f(r) - 4 * f(r - h) + f(r - 2 * h)) / h**4)
+        check(f"alpha {alpha}: L L f at r = {r:.3g} (Stokes flow), over the 4th derivative", 0.0,
+              cell_operator(lambda s: cell_operator(f, s, h), r, h) / fourth, 1e-3)
+    check(f"alpha {alpha}: f(1) (no slip)", 0.0, f(1.0), 1e-14)
+    check(f"alpha {alpha}: f'(1) (no slip), central difference", 0.0, (f(1 + 1e-6) - f(1 - 1e-6)) / 2e-6, 1e-9)
+    check(f"alpha {alpha}: f(b) = b (uniform flow on the cell boundary)", b, f(b), 1e-12, rel=True)
+    check(f"alpha {alpha}: L f(b) = 0 (no vorticity on the cell boundary), over L f(1.3)", 0.0,
+          cell_operator(f, b, 1e-3) / cell_operator(f, 1.3, 1e-3), 1e-6)
+    check(f"alpha {alpha}: kuwabara_df against a central difference of f at r = 1.5",
+          (f(1.5 + 1e-6) - f(1.5 - 1e-6)) / 2e-6, ref.kuwabara_df(1.5, alpha), 1e-9)
+
+
+@pytest.mark.unit
+@pytest.mark.parametrize("alpha", [0.05, 0.1])
+def test_kuwabara_interception_tends_to_lee_liu(check, alpha):
+    """E_R = f(1 + R), the flux inside the streamline at r = a + r_p, against the small-R form of
+    Lee & Liu (1982), E_R = (1 - alpha) R^2 / (Ku (1 + R)): their relative difference must vanish
+    linearly in R (order 1.00 +- 0.05 from R 0.01 to 0.003; measured 0.29 R and 0.26 R at alpha
+    0.05 and 0.1) and stay below R / 2."""
+    rel = {R: ref.interception_efficiency(alpha, R) / ref.interception_lee_liu(alpha, R) - 1 for R in (0.01, 0.003)}
+    check(f"alpha {alpha}: order of E_R / Lee-Liu - 1 in R", 1.0,
+          math.log(rel[0.01] / rel[0.003]) / math.log(0.01 / 0.003), 0.05)
+    check(f"alpha {alpha}: (E_R / Lee-Liu - 1) / R at R 0.01, in [0, 0.5]", 0.25, rel[0.01] / 0.01, 0.25)
 
 
 @pytest.mark.unit
 @pytest.mark.parametrize("alpha", [0.01, 0.1])
 def test_kuwabara_field_boundary_conditions(check, alpha):
-    """No slip on the fibre (r = 1), f(b) = b on the cell boundary (uniform inflow), div u = 0."""
+    """The velocity field built from f: no slip on the fibre (r = 1), the uniform flow's normal
+    velocity on the cell boundary (r = b)."""
     for theta in (0.3, 1.2, 2.5):
         ux, uy = ref.kuwabara_velocity(math.cos(theta), math.sin(theta), alpha)
         check(f"|u| on the fibre, theta={theta}", 0.0, math.hypot(ux, uy), 1e-12)
     b = alpha ** -0.5
     check("f(b) = b", b, ref.kuwabara_f(b, alpha), 1e-12, rel=True)
-    x, y, h = -1.7, 0.6, 1e-5
-    div = ((ref.kuwabara_velocity(x + h, y, alpha)[0] - ref.kuwabara_velocity(x - h, y, alpha)[0])
-           + (ref.kuwabara_velocity(x, y + h, alpha)[1] - ref.kuwabara_velocity(x, y - h, alpha)[1])) / (2 * h)
-    check("div u (central difference)", 0.0, div, 1e-8)
+    for theta in (0.3, 1.2):                           # on the cell boundary: the uniform flow (1, 0)
+        ux, uy = ref.kuwabara_velocity(b * math.cos(theta), b * math.sin(theta), alpha)
+        check(f"u_r on the cell boundary, theta={theta}", math.cos(theta),
+              ux * math.cos(theta) + uy * math.sin(theta), 1e-12)
 
 
 @pytest.mark.unit
@@ -44,7 +77,11 @@ def test_trajectory_reference_tends_to_interception(check):
 
 @pytest.mark.unit
 def test_critical_stokes_number(check):
-    """Point particles in the Kuwabara cell, alpha 0.1: published critical Stokes number ~0.379."""
+    """Point particles in the Kuwabara cell, alpha 0.1: the critical Stokes number of the trajectory
+    integration, 0.379, is a regression value (the project's own earlier result; no published
+    table at hand). Beside it the physical checks: below it nothing is caught, above it something
+    is, and the same integration tends to the exact interception as Stk -> 0
+    (test_trajectory_reference_tends_to_interception)."""
     stk_c = ref.critical_stokes_number(0.1)
     check("critical Stokes number, alpha 0.1", 0.379, stk_c, 2e-3)
     assert ref.inertial_efficiency(0.1, 0.0, 0.95 * stk_c) == 0.0
