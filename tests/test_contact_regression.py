@@ -106,3 +106,48 @@ def test_impulse_pair_force_is_eq20(tmp_path, check):
     F = 0.5 * m * 1.5 * vn / DT
     for k, c in zip("xyz", n):
         check(f"impulse pair force f{k} [N]", F * c, v[f"f{k}"], 1e-12 * F)
+
+
+# LIGGGHTS' spring models (its documentation of pair_style gran model hertz / hooke): for two
+# equal materials Y* = Y / (2 (1 - nu^2)), G* = Y / (4 (2 - nu)(1 + nu)), 1/R* = 1/R1 + 1/R2,
+# 1/m* = 1/m1 + 1/m2 (a wall: R* = R, m* = m), beta = ln e / sqrt(ln^2 e + pi^2).
+#   hertz: k_n = 4/3 Y* sqrt(R* delta), gamma_n = -2 sqrt(5/6) beta sqrt(2 Y* sqrt(R* delta) m*)
+#          (Hertz 1882; the damping of Tsuji, Tanaka & Ishida 1992), tangential gamma_t the same
+#          with S_t = 8 G* sqrt(R* delta)
+#   hooke: k_n = 16/15 sqrt(R*) Y* (15 m* V^2 / (16 sqrt(R*) Y*))^(1/5) (V: characteristicVelocity),
+#          gamma_n = sqrt(4 m* k_n / (1 + (pi / ln e)^2))
+# At run 0 the tangential spring has no history yet: only its damping acts.
+SPRING = dict(Y=1e7, nu=0.3, e=0.5, V=0.01)
+
+
+def spring_forces(model, pair, overlap, closing, sliding):
+    """(normal, tangential) force magnitudes of the published spring-dashpot laws above."""
+    Y, nu, e, V = SPRING["Y"], SPRING["nu"], SPRING["e"], SPRING["V"]
+    m, R = RHO * math.pi / 6 * D**3, 0.5 * D
+    ms, Rs = (0.5 * m, 0.5 * R) if pair else (m, R)
+    Ys, Gs = Y / (2 * (1 - nu**2)), Y / (4 * (2 - nu) * (1 + nu))
+    beta = math.log(e) / math.sqrt(math.log(e) ** 2 + math.pi**2)
+    if model == "hertz":
+        root = math.sqrt(Rs * overlap)
+        kn, gn = 4 / 3 * Ys * root, -2 * math.sqrt(5 / 6) * beta * math.sqrt(2 * Ys * root * ms)
+        gt = -2 * math.sqrt(5 / 6) * beta * math.sqrt(8 * Gs * root * ms)
+        return kn * overlap + gn * closing, gt * sliding
+    kn = 16 / 15 * math.sqrt(Rs) * Ys * (15 * ms * V * V / (16 * math.sqrt(Rs) * Ys)) ** 0.2
+    return kn * overlap + math.sqrt(4 * ms * kn / (1 + (math.pi / math.log(e)) ** 2)) * closing, None
+
+
+@pytest.mark.unit
+@pytest.mark.parametrize("name, model, pair", [("hertz_pair", "hertz", True), ("hooke_pair", "hooke", True),
+                                               ("hertz_wall_fibre", "hertz", False)])
+def test_spring_models_follow_their_published_laws(tmp_path, check, name, model, pair):
+    """The physical check beside the regression values of LIGGGHTS' spring models: the normal force
+    (z) from the overlap (0.1 um) and closing speed (pair 0.014 m/s, wall 0.01 m/s), and for hertz
+    the tangential damping of the sliding speed (x, 0.002 m/s), to round-off (1e-12)."""
+    v = evaluate(tmp_path, name)
+    overlap = D - (PAIR_Z[0] - PAIR_Z[1]) if pair else 0.5 * D - WALL_Z
+    closing = 0.014 if pair else 0.01
+    normal, tangential = spring_forces(model, pair, overlap, closing, 0.002)
+    check(f"{name}: normal force f_z against the {model} law [N]", normal, v["fz"], 1e-12 * normal)
+    if tangential is not None:
+        check(f"{name}: tangential damping f_x against the {model} law [N]", -tangential, v["fx"],
+              1e-12 * abs(tangential))
