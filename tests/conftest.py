@@ -1,4 +1,6 @@
 """Shared test helpers: the launcher as users run it, and a reference-vs-measured check table."""
+import contextlib
+import fcntl
 import json
 import subprocess
 import sys
@@ -10,6 +12,7 @@ import pytest
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "scripts"))
 LAUNCHER = REPO / "scripts" / "filtration"
+MPI_LOCK = REPO / "build" / "tests" / "mpi.lock"          # see one_parallel_run_at_a_time
 
 _CHECKS = []
 
@@ -23,11 +26,30 @@ def pytest_cmdline_main(config):
         config.option.numprocesses = 0
 
 
+@contextlib.contextmanager
+def one_parallel_run_at_a_time(args):
+    """A run on several ranks holds an exclusive lock shared by the xdist workers: two 2-rank jobs
+    at once put 4 busy-polling MPI ranks on the 2 cores, which slowed each 5-10x (measured: the
+    fibreMat pair 264 s against 26 s alone)."""
+    parallel = any(a == "--hostfile" for a in args) or ("--np" in args and args[args.index("--np") + 1] != "1")
+    if not parallel:
+        yield
+        return
+    MPI_LOCK.parent.mkdir(parents=True, exist_ok=True)
+    with open(MPI_LOCK, "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(lock, fcntl.LOCK_UN)
+
+
 def run_launcher(*args, timeout=600):
     """scripts/filtration ARGS as a subprocess; returns CompletedProcess (text). The results.json of
     a successful `run` is checked against its scene's declared outputs (the JSON Schema)."""
-    res = subprocess.run([sys.executable, str(LAUNCHER), *map(str, args)], capture_output=True, errors="replace",
-                         text=True, timeout=timeout, cwd=REPO)
+    with one_parallel_run_at_a_time(list(map(str, args))):
+        res = subprocess.run([sys.executable, str(LAUNCHER), *map(str, args)], capture_output=True, errors="replace",
+                             text=True, timeout=timeout, cwd=REPO)
     args = list(map(str, args))
     if args[:1] == ["run"] and res.returncode == 0 and "--out" in args:
         assert_results_valid(Path(args[args.index("--out") + 1]) / "results.json")
@@ -135,7 +157,8 @@ def run_deck(tmp_path, text, report=(), np=1, timeout=300):
     cmd = Launch(np).mpi_prefix() + [str(DEM_DRIVER), "-in", str(deck), "-log", "none"]
     if report:
         cmd += ["-report", ",".join(report), "-results", str(results)]
-    res = subprocess.run(cmd, capture_output=True, text=True, errors="replace", cwd=tmp_path, timeout=timeout)
+    with one_parallel_run_at_a_time(["--np", str(np)]):
+        res = subprocess.run(cmd, capture_output=True, text=True, errors="replace", cwd=tmp_path, timeout=timeout)
     values = json.loads(results.read_text()) if report and results.exists() else {}
     return res.returncode, res.stdout + res.stderr, values
 
