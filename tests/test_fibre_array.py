@@ -95,16 +95,18 @@ def test_plugging_across_two_ranks(tmp_path, check):
 
 
 @pytest.mark.e2e
-def test_restart_continues_the_run_exactly(tmp_path, check):
+@pytest.mark.parametrize("ranks", [1, pytest.param(2, marks=pytest.mark.mpi)])
+def test_restart_continues_the_run_exactly(tmp_path, check, ranks):
     """A coupled run stopped at 0.1 s and resumed from its written state (the fluid time folder in
-    binary, LIGGGHTS write_restart, the coupler's counters and plan) against the uninterrupted run:
-    the same pressure-drop series and counts. Binary fields and restart files keep every bit, so
-    the series must agree to round-off (measured: identical)."""
-    whole = run_case("fibreArray", tmp_path / "whole", *PLUGGING)
+    binary, LIGGGHTS write_restart, the coupler's counters and plan) against the uninterrupted run,
+    on 1 and on 2 ranks (the decomposed fluid, the DEM's restart across both): the same
+    pressure-drop series and counts. Binary fields and restart files keep every bit, so the series
+    must agree to round-off (measured: identical on both)."""
+    whole = run_case("fibreArray", tmp_path / "whole", *PLUGGING, np=ranks)
     out = tmp_path / "stopped"
-    first = run_case("fibreArray", out, *PLUGGING, "stop_time=0.1")
+    first = run_case("fibreArray", out, *PLUGGING, "stop_time=0.1", np=ranks)
     assert first["stopped"] and first["captured"] < whole["captured"], "the stop must come before the end"
-    args = ["run", "fibreArray", "--out", out, "--overwrite"]
+    args = ["run", "fibreArray", "--out", out, "--overwrite", "--np", ranks]
     for s in (*PLUGGING, "resume=true"):
         args += ["--set", s]
     res = run_launcher(*args)
@@ -120,6 +122,8 @@ def test_restart_continues_the_run_exactly(tmp_path, check):
     ca, cb = np.array(whole["captured_series"]), np.array(resumed["captured_series"])
     check("restart: captured-series rows", len(ca), len(cb), 0)
     check("restart: largest captured-count difference over the series", 0, np.abs(ca[:, 1] - cb[:, 1]).max(), 0)
+    if ranks > 1:
+        return
     # the resumed folder's Allrun replays both launcher runs (stopped, then resumed) from a copy
     journal = json.loads((out / "allrun" / "journal.json").read_text())
     check("restart: launcher runs in the folder's journal", 2, len(journal["runs"]), 0)

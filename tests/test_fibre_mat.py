@@ -22,10 +22,22 @@ from filtration_tools.cases.fibre_mat import generated_mat
 from filtration_tools.meshing.fibre_mat import read_stl_triangles, write_fibre_stl, write_stl
 from filtration_tools.params import resolve
 
+CLOUD = ("outside_particles=2", "max_transits=1", "fibre_model=capture")
+
+
+@pytest.fixture(scope="module")
+def cloud(tmp_path_factory):
+    """The default mat and cloud on 1 rank (shared by the run's checks and the 2-rank comparison):
+    (results, run folder, wall time)."""
+    out = tmp_path_factory.mktemp("fibre_mat") / "run"
+    t0 = time.perf_counter()
+    res = run_case("fibreMat", out, *CLOUD)
+    return res, out, time.perf_counter() - t0
+
 
 @pytest.mark.e2e
 @pytest.mark.validate
-def test_cloud_through_fibre_mat(tmp_path, check):
+def test_cloud_through_fibre_mat(cloud, check):
     """Defaults (8 fibres of 20 um in 400 x 200 x 200 um, cells 10 um, 5 um at the fibres; 200
     particles of 10 um at U = 1 mm/s) with capture on touch, plus two particles inside fibres,
     stopped after one transit (0.4 s).
@@ -39,13 +51,11 @@ def test_cloud_through_fibre_mat(tmp_path, check):
     Measured: 26585 cells; in the first transit 24 of 200 captured (18 on fibres, 6 on particles),
     143 through the outlet, 33 still moving (the full run: all settled by 0.61 s, 24 captured);
     36 s on one core (mesh 5.3 s, clean flow 4.4 s, coupled 23.3 s; 44 s beside another job)."""
-    t0 = time.perf_counter()
-    res = run_case("fibreMat", tmp_path / "run", "outside_particles=2", "max_transits=1", "fibre_model=capture")
-    wall = time.perf_counter() - t0
+    res, run, wall = cloud
     phases = ", ".join(f"{k} {v:.1f} s" for k, v in res["timings_s"].items())
     print(f"fibreMat run: {wall:.1f} s wall, phases {phases}; {res['cells']} cells")
-    case = tmp_path / "run" / "case"
-    check_mesh = (tmp_path / "run" / "mesh" / "log.checkMesh").read_text()
+    case = run / "case"
+    check_mesh = (run / "mesh" / "log.checkMesh").read_text()
     check("checkMesh of the snapped mat: 'Mesh OK.' (1 = yes)", 1,
           int(res["mesh_ok"] and "\nMesh OK." in check_mesh), 0)
     accounted = res["in_domain_moving"] + res["captured"] + res["escaped_outlet"] + res["through_inlet"] + \
@@ -67,8 +77,35 @@ def test_cloud_through_fibre_mat(tmp_path, check):
     frames = res["vtk"]["particles"]
     assert frames and all(Path(f).exists() for f in frames), "VTK particle frames missing"
     assert any(Path(res["vtk"]["fields"]).rglob("*.vt*")), "foamToVTK wrote no field files"
-    assert (tmp_path / "run" / "plugging.png").exists()
+    assert (run / "plugging.png").exists()
     assert (case / "fibres_dem.stl").exists()
+
+
+@pytest.mark.e2e
+@pytest.mark.mpi
+def test_two_ranks_give_the_same_cloud(cloud, tmp_path, check):
+    """The same mat and cloud on 2 ranks (the fluid cut along the flow, the particles' contact with
+    the fibres' mesh wall on both). The fluid's linear solvers iterate differently on 2 ranks
+    (their preconditioners are per rank), so the steady clean flow agrees to its stopping
+    criterion, not to round-off: the clean pressure drop within 1e-5 (measured 1.4e-6). The
+    particles then see fields that differ at that level, which can move a particle grazing a
+    fibre or crossing the outlet at the stop: captured within 2 of 1 rank's (measured 30 and
+    30); placed, removed and conserved exactly (escaped and still moving at the stop: measured
+    139 + 31 and 140 + 30)."""
+    one, _, wall_one = cloud
+    t0 = time.perf_counter()
+    two = run_case("fibreMat", tmp_path / "np2", *CLOUD, np=2)
+    wall_two = time.perf_counter() - t0
+    for key in ("injected", "removed_outside"):
+        check(f"2 ranks against 1: {key}", one[key], two[key], 0)
+    check("2 ranks against 1: captured", one["captured"], two["captured"], 2)
+    for label, res in (("1 rank", one), ("2 ranks", two)):
+        accounted = res["in_domain_moving"] + res["captured"] + res["escaped_outlet"] + res["through_inlet"] + \
+            res["removed_outside"]
+        check(f"{label}: particles conserved (injected vs accounted)", res["injected"], accounted, 0)
+    check("2 ranks against 1: clean pressure drop [Pa]", one["clean_pressure_drop_pa"], two["clean_pressure_drop_pa"],
+          1e-5, rel=True)
+    print(f"  wall time 1 rank {wall_one:.1f} s, 2 ranks {wall_two:.1f} s ({wall_one / wall_two:.2f}x)")
 
 
 def default_closed_stl(path):

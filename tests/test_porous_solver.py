@@ -140,11 +140,16 @@ def test_fibre_cell_resolution_convergence(tmp_path, check):
 @pytest.mark.e2e
 @pytest.mark.mpi
 @pytest.mark.validate
-def test_two_ranks_same_pressure_drop(tmp_path, check):
-    """decomposePar onto 2 ranks gives the 1-rank pressure drop to 1e-6 relative."""
-    one = run_case("fibreCell", tmp_path / "np1", "resolution=16")
-    two = run_case("fibreCell", tmp_path / "np2", "resolution=16", np=2)
-    check("dp on 2 ranks vs 1 rank [Pa]", one["pressure_drop_pa"], two["pressure_drop_pa"], 1e-6, rel=True)
+@pytest.mark.parametrize("case, sets", [("fibreCell", ("resolution=16",)), ("channel", ()),
+                                        ("darcyBlock", ("mode=depot",))])
+def test_two_ranks_same_pressure_drop(tmp_path, check, case, sets):
+    """decomposePar onto 2 ranks gives the 1-rank pressure drop to 1e-6 relative (each solve stops
+    at 1e-10 per step; the parallel sums differ in round-off only), and the same reference."""
+    one = run_case(case, tmp_path / "np1", *sets)
+    two = run_case(case, tmp_path / "np2", *sets, np=2)
+    check(f"{case}: dp on 2 ranks vs 1 rank [Pa]", one["pressure_drop_pa"], two["pressure_drop_pa"], 1e-6, rel=True)
+    check(f"{case}: dp error against its reference, 2 ranks vs 1", one["pressure_drop_error"],
+          two["pressure_drop_error"], 1e-6)
 
 
 def prepared_channel(tmp_path):
