@@ -78,24 +78,18 @@ SOLVED_INERTIAL = [(R, stk) for R in (0.01, 0.1) for stk in (0.5, 1.0, 2.0)]
 def test_inertial_capture_in_solved_square_cell(tmp_path, check, R, stk):
     """alpha 0.1, defaults, against the exact square array's trajectories
     (SquareArrayFlow.inertial_efficiency: release on the upstream face by flux with the fluid
-    velocity, the exact drag update): the issue's 3 % plus the release quantisation. Measured at
-    R 0.01 / 0.1: Stk 0.5 -1.2 / -0.8 %, Stk 1 -1.8 / -1.9 % meet it; Stk 2 -4.5 / -4.0 % does not
-    (expected failures printing the number; closing them is issue 14). Before the viscous-term
-    change (README, fibreCell) Stk 0.5 was +7.7 / +4.5 % and Stk 2 -2.2 / -1.8 %. Beside it a
-    check that cannot be waived: within 10 % (twice the largest miss measured), so a regression
-    shows."""
+    velocity, the exact drag update): the issue's 3 % plus the release quantisation. Inertial
+    capture converges at first order in the DEM step, its error growing with Stk, so the default
+    steps_per_radius is max(50, 100 Stk). Measured (2026-12-22) at R 0.01 / 0.1: Stk 0.5 -1.2 /
+    -0.8 %, Stk 1 -0.9 / -0.9 %, Stk 2 -1.4 / -0.4 %; at the earlier fixed 50 steps Stk 2 was
+    -4.5 / -4.0 %."""
     alpha = 0.1
     exact = square_array(alpha).inertial_efficiency(R, stk)
     res = run_single_fibre(tmp_path, "solved", alpha, R, stk, 1.2 * exact)
     quantisation = 2.0 / max(res["captured"], 1)
-    check(f"E, solved, alpha {alpha}, R {R}, Stk {stk} vs the exact square array, 10 %", exact, res["efficiency"],
-          (0.10 + quantisation) * exact)
+    check(f"E, solved, alpha {alpha}, R {R}, Stk {stk} vs the exact square array", exact, res["efficiency"],
+          (0.03 + quantisation) * exact)
     check_conservation(check, res)
-    error = res["efficiency"] / exact - 1
-    print(f"  solved E {res['efficiency']:.6f} against the exact square array {exact:.6f}: {error:+.2%} "
-          f"(target 3 % + quantisation {quantisation:.2%})")
-    if abs(error) > 0.03 + quantisation:
-        pytest.xfail(f"solved inertial capture {error:+.2%} from the exact square array, target 3 % (issue 14)")
 
 
 @pytest.mark.e2e
