@@ -65,6 +65,8 @@ COUPLED_TIMING_OUTPUTS = [
            "largest rank's)", TIMING_LINE),
     integer("coupling_exchanges_per_interval", "exchanges between ranks per interval (each an all-to-all of counts "
             "and the records)", TIMING_LINE),
+    cost("flow_time_s", "s", "wall time of the flow solve itself (the PIMPLE loop; master rank): what quasi_steady "
+         "saves", TIMING_LINE),
     cost("coupled_run_time_s", "s", "the coupled solver's last ExecutionTime (CPU time of the master rank); "
          "null without one", TIMING_LINE),
 ]

@@ -233,13 +233,14 @@ def coupled_timing_outputs(case: Path) -> dict[str, float]:
 
 def coupled_log_outputs(case: Path) -> dict[str, Any]:
     """From the coupled phase's logs (a resumed run has several), read once: the coupling plan's
-    lines and where the time went (coupling, DEM, deposit field), summed over the logs."""
+    lines and where the time went (coupling, DEM, deposit field, flow solve), summed over the logs."""
     logs = [p.read_text() for p in sorted(case.glob("log.filtrationFoam.coupled*"))]
     plan = [l.strip() for l in "".join(logs).splitlines()
             if l.strip().startswith(("coupling plan", "auxiliary", "momentum", "deposit field"))]
     parts = [t for t in map(coupling_times, logs) if t]
-    keys = ("coupling_time_s", "dem_time_s", "deposit_time_s", "coupled_run_time_s")
-    return {"coupling_plan": plan, **({k: sum(t[k] for t in parts) for k in keys} if parts else {})}
+    keys = ("coupling_time_s", "dem_time_s", "deposit_time_s", "flow_time_s", "coupled_run_time_s")
+    summed = {k: sum(t[k] for t in parts) for k in keys if parts and all(k in t for t in parts)}
+    return {"coupling_plan": plan, **summed}
 
 
 def write_vtk(case: Path, t0: float, dt: float) -> dict[str, str | list[str]]:

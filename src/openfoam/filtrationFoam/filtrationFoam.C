@@ -33,6 +33,8 @@ Description
 #include "seriesPressureGradient.H"
 #include "steadyAcceleration.H"
 
+#include <chrono>
+
 int main(int argc, char *argv[])
 {
     argList::addNote("Laminar PIMPLE solver for filtration with Darcy deposits and particle coupling.");
@@ -59,6 +61,10 @@ int main(int argc, char *argv[])
     Info<< "\nStarting time loop\n" << endl;
 
     scalar dpOld = 0, UsOld = 0;
+    // wall time of the flow solve itself (the PIMPLE loop), apart
+    // from the coupling and the time loop's bookkeeping: what quasi-steady flow saves
+    double flowSeconds = 0;
+    label flowSolves = 0;
     while (runTime.run())
     {
         ++runTime;
@@ -77,6 +83,7 @@ int main(int argc, char *argv[])
         // one-way coupling through a steady flow: the flow is not solved again (frozen); quasi-
         // steady: only when its sources changed (couplingHook::solveFlow)
         const bool solveFlow = coupling.solveFlow();
+        const auto solveStart = std::chrono::steady_clock::now();
         if (accelerate) acceleration.beginStep(U, p, phi, driver.gradP());
         while (solveFlow && pimple.loop())
         {
@@ -93,6 +100,9 @@ int main(int argc, char *argv[])
                 turbulence->correct();
             }
         }
+
+        flowSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - solveStart).count();
+        flowSolves += solveFlow;
 
         // steady when neither the pressure drop nor the superficial velocity changes any more
         const scalar dpNew = dp.update(p, U, driver, rho);
@@ -139,6 +149,7 @@ int main(int argc, char *argv[])
         runTime.printExecutionTime(Info);
     }
 
+    Info<< "flow solve time: " << flowSeconds << " s in " << flowSolves << " solved steps" << nl;
     Info<< "End\n" << endl;
 
     return 0;
