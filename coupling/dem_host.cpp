@@ -164,8 +164,40 @@ void DemHost::setFlowScale(double s)
 
 void DemHost::run(long steps)
 {
+  if (!lmp_->update->first_update) setUpFirstRun();
   execute("run " + std::to_string(steps) + (setUp_ ? " pre no" : " pre yes") + " post no");
   setUp_ = true;
+}
+
+void DemHost::setUpFirstRun()
+{
+  // LIGGGHTS sets every fix property/atom value to its default in the set-up of the first run
+  // (why its `set` refuses to follow a fix property/atom without a run). The coupling writes its
+  // samples (fluid velocity, force) before the interval's run: at the first run they were lost,
+  // and every particle present from the start took its first interval in fluid at rest, an error
+  // of order dt/tau in its velocity (first order in the step in singleFibre's inertial capture).
+  // So the first run is preceded by a set-up of its own, and the samples are kept across it by tag
+  // (created atoms sit on their own rank: the set-up migrates none). The fluid impulse is the
+  // run's to sum: it starts from 0.
+  if (lmp_->atom->map_style == 0)
+    lmp_->error->all(FLERR, "coupling: the deck needs 'atom_modify map array' (or hash): particles are found by tag");
+  double *const arrays[] = {fluidVelocity_, fluidForce_, sampleOwner_};
+  const int widths[] = {3, 3, 2};
+  const int n = nLocal();
+  std::vector<long> tags(n);
+  std::vector<std::vector<double>> kept(3);
+  for (int i = 0; i < n; ++i) tags[i] = tag(i);
+  for (int a = 0; a < 3; ++a)
+    if (arrays[a]) kept[a].assign(arrays[a], arrays[a] + widths[a] * n);
+  execute("run 0 pre yes post no");
+  setUp_ = true;
+  double *const bound[] = {fluidVelocity_, fluidForce_, sampleOwner_};
+  for (int j = 0; j < n; ++j) {
+    const int i = lmp_->atom->map(static_cast<int>(tags[j]));
+    if (i < 0 || i >= nLocal()) continue;
+    for (int a = 0; a < 3; ++a)
+      if (bound[a] && !kept[a].empty()) std::copy_n(&kept[a][widths[a] * j], widths[a], bound[a] + widths[a] * i);
+  }
 }
 
 long DemHost::remove(const std::vector<long> &tags)

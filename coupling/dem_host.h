@@ -63,6 +63,9 @@ private:
   LAMMPS_NS::LAMMPS *lmp_;
   bool setUp_ = false;  // the last run's set-up still holds
   void execute(const std::string &line);
+  //- Before the first run: LIGGGHTS' first set-up resets the property/atom values, so it is run
+  //  alone (run 0) with the coupling's samples kept across it
+  void setUpFirstRun();
   //- Bind the per-atom arrays and coupling properties again, after every command, run and deck
   //  (LIGGGHTS moves arrays as it grows them; fixes may be redefined between runs)
   void bindProperties();

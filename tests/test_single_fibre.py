@@ -78,11 +78,11 @@ SOLVED_INERTIAL = [(R, stk) for R in (0.01, 0.1) for stk in (0.5, 1.0, 2.0)]
 def test_inertial_capture_in_solved_square_cell(tmp_path, check, R, stk):
     """alpha 0.1, defaults, against the exact square array's trajectories
     (SquareArrayFlow.inertial_efficiency: release on the upstream face by flux with the fluid
-    velocity, the exact drag update): the issue's 3 % plus the release quantisation. Inertial
-    capture converges at first order in the DEM step, its error growing with Stk, so the default
-    steps_per_radius is max(50, 100 Stk). Measured (2026-12-22) at R 0.01 / 0.1: Stk 0.5 -1.2 /
-    -0.8 %, Stk 1 -0.9 / -0.9 %, Stk 2 -1.4 / -0.4 %; at the earlier fixed 50 steps Stk 2 was
-    -4.5 / -4.0 %."""
+    velocity, the exact drag update): the issue's 3 % plus the release quantisation. Measured
+    (2026-12-22) at R 0.01 / 0.1: Stk 0.5 -0.5 / -0.2 %, Stk 1 -0.0 / +0.4 %, Stk 2 -0.3 / +0.9 %,
+    the same at 50 and 200 steps per a/U. Before the first run kept the coupling's samples
+    (DemHost::setUpFirstRun) they converged at first order in the step: Stk 2 was -4.5 / -4.0 %
+    at 50 steps."""
     alpha = 0.1
     exact = square_array(alpha).inertial_efficiency(R, stk)
     res = run_single_fibre(tmp_path, "solved", alpha, R, stk, 1.2 * exact)
@@ -110,6 +110,27 @@ def test_inertial_capture_in_kuwabara_flow(tmp_path, check, R, stk):
         check(f"point particles captured below Stk_c, Stk {stk} (reference)", 0.0,
               references.inertial_efficiency(alpha, 0.0, stk), 0.0)
         assert res["efficiency"] < 0.01 * references.inertial_efficiency(alpha, R_run, 1.0)
+    check_conservation(check, res)
+
+
+@pytest.mark.e2e
+@pytest.mark.validate
+@pytest.mark.parametrize("stk", [1.0, 2.0])
+@pytest.mark.parametrize("steps", [12.5, 50.0])
+def test_kuwabara_inertial_capture_does_not_depend_on_the_step(tmp_path, check, stk, steps):
+    """Kuwabara flow, alpha 0.1, R 0.1, a stratified release: the exact drag update with the fluid
+    sampled at the step's midpoint is second order and its error at these steps is below 1e-4
+    (the scheme alone, measured), so E equals the trajectory reference to the release's
+    quantisation, two particles at the band edges, at 12.5 (3 DEM steps per sample) as at 50 steps
+    per a/U. Guards the first run's lost samples: LIGGGHTS reset the fluid velocity of every
+    particle present from the start to zero for the first interval (DemHost::setUpFirstRun), which
+    made E converge at first order in the step (-1.6 % at Stk 2, 50 steps)."""
+    R, alpha = 0.1, 0.1
+    ref = references.inertial_efficiency(alpha, R, stk)
+    res = run_case("singleFibre", tmp_path / "run", "flow=kuwabara", f"alpha={alpha}", f"R={R}", f"Stk={stk}",
+                   "n_particles=4000", "release=stratified", f"steps_per_radius={steps}")
+    check(f"E, kuwabara, stratified, Stk {stk}, {steps} steps per a/U", ref, res["efficiency"],
+          2.0 / res["captured"] * ref)
     check_conservation(check, res)
 
 

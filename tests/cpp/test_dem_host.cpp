@@ -50,4 +50,24 @@ TEST(DemHost, PluginFixesAreRegistered)
   delete host;
 }
 
+// LIGGGHTS resets every fix property/atom value at the first run's set-up: a fluid velocity set
+// before the first run must still drive that run (v = u (1 - exp(-dt/tau)) from rest, exactly).
+TEST(DemHost, FirstRunKeepsTheCouplingSamples)
+{
+  Filtration::DemHost *host = make_host();
+  for (const char *line :
+       {"atom_style granular", "atom_modify map array sort 0 0.0", "boundary p p p", "newton off",
+        "communicate single vel yes", "units si", "region box block 0 1 0 1 0 1 units box", "create_box 1 box",
+        "create_atoms 1 single 0.25 0.5 0.5 units box", "set atom 1 diameter 0.01 density 1000", "pair_style none",
+        "fix drag all filtration/drag law stokes mu 0.05 rho_f 850 flow coupled integrate yes",
+        "fix state all filtration/state", "timestep 0.01"})
+    host->command(line);
+  const double u = 0.5, tau = 1000.0 * 0.01 * 0.01 / (18.0 * 0.05);
+  host->setFluidVelocity(0, {u, 0.0, 0.0});
+  host->run(1);
+  EXPECT_NEAR(host->velocity(0)[0], u * -std::expm1(-0.01 / tau), 1e-15);
+  EXPECT_EQ(host->fluidVelocity(0)[0], u);  // kept for the run, not reset to 0
+  delete host;
+}
+
 }  // namespace

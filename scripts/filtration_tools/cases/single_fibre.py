@@ -79,10 +79,8 @@ PARAMETERS = [
     positive("wall_cell_max", 0.02, "1", "flow=solved: the cells on the fibre at most this many fibre radii"),
     Param("radial_expansion", 1.15, "1", "flow=solved: growth of the radial cells per cell at most (more "
           "radial cells than resolution where needed)", lo=1.0, lo_open=True),
-    Param("steps_per_radius", 0.0, "1", "DEM steps per fibre-radius transit time a/U (more when a step "
-          "would move a particle over half its radius); 0: auto, max(50, 100 Stk) up to 400 (inertial capture "
-          "converges at first order in the step: at Stk 2 -4.0 / -1.7 / -0.4 % from the exact square array at "
-          "50 / 100 / 200)", lo=0.0),
+    positive("steps_per_radius", 50.0, "1", "DEM steps per fibre-radius transit time a/U (more when a step "
+             "would move a particle over half its radius)"),
     Param("coupling_interval", 0, "1", "DEM steps per coupling (fluid sample) interval; 0: auto (the DEM "
           "steps within 1/steps_per_radius of a/U)", lo=0),
     Param("interpolation", "streamFunction", "", "flow=solved: fluid velocity at the particles",
@@ -113,11 +111,8 @@ def derive(v: Mapping[str, Any]) -> dict[str, Any]:
     e["cell_side"] = references.square_array_cell_side(v["alpha"], d_f)
     e["kuwabara_radius"] = a / math.sqrt(v["alpha"])
     e["relaxation_time"] = e["rho_p"] * d_p * d_p / (18 * v["mu"])
-    # inertial capture converges at first order in the step, its error growing with Stk (at 50
-    # steps: Stk 0.5 -1 %, 1 -2 %, 2 -4 %): auto keeps about 50/(100 Stk) of it
-    e["steps_per_radius"] = v["steps_per_radius"] or min(400.0, max(50.0, 100.0 * e["Stk"]))
     # contact is detected at the steps: a particle must not step over a touch of the fibre
-    sample_dt = a / v["U"] / e["steps_per_radius"]
+    sample_dt = a / v["U"] / v["steps_per_radius"]
     e["dem_dt"] = min(sample_dt, STEP_IN_RADII * r_p / (2 * v["U"]))
     # the fluid is sampled every a/(steps_per_radius U): small particles, whose touch needs
     # shorter DEM steps, take several per sample
