@@ -272,9 +272,13 @@ def run_batches(case: Path, e: Mapping[str, Any], classes: SizeClasses, masses: 
             set_parameters(case, {"deck": f'"{deck}"', "endTime": end})
         run_solver(case, launch, log="filtrationFoam.coupled" + (f".batch{k + 1}" if k else ""))
         finish = float(latest_time(case))
+        # exits come at DEM steps (LIGGGHTS' step x dt), the batch ends at OpenFOAM's summed time,
+        # written to a few digits: they differ by round-off (4e-9 measured), so the window's edges
+        # sit half a DEM step after the batch's last step, and an exit at that step is its own
         escaped = [0] * K
+        lo, hi = start - t0 + 0.5 * e["dem_dt"], finish - t0 + 0.5 * e["dem_dt"]
         for t, _, side, d in read_exits(exits):
-            if side == 1 and start - t0 < t <= finish - t0 + 1e-12:
+            if side == 1 and lo < t <= hi:
                 escaped[classes.of(d)] += 1
         dp = read_pressure_drop(case)[-1][1]
         if e["multi_pass"]:
