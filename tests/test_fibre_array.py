@@ -133,14 +133,27 @@ def test_restart_continues_the_run_exactly(tmp_path, check, ranks):
 @pytest.mark.e2e
 @pytest.mark.mpi
 def test_fibre_model_in_oil_same_on_two_ranks(tmp_path, check):
-    """The default scene (the paper's fibre model in oil, README): the same captured and escaped
-    counts on 2 ranks as on 1 (the contact sets across the ranks' boundary are gathered and
-    solved identically), particles conserved. Measured: 7 captured (4 on the fibres, 3 on
-    deposits) of 200, efficiency 0.035, pressure drop +1.24 %."""
+    """The default scene (the paper's fibre model in oil, README) on 2 ranks against 1. The DEM's
+    contact sets across the ranks' boundary are gathered and solved identically, but the flow is
+    not the same to the last digit: the linear solvers iterate per rank, and the pressure drops
+    differ by 1e-7 (relative) once the deposits feed back. The first captures come at the same
+    times (within 1e-9 relative; measured 2e-10), the clean pressure drop agrees to 1e-9
+    (measured 2.5e-11); later a particle that touches a deposit within a step of its neighbours
+    can stick on one run and pass on the other, so the counts are held to one such event.
+    Measured: 7 captured (4 on the fibres, 3 on deposits) of 200 on 1 rank, 6 (4, 2) on 2; the
+    fourth capture one series row earlier on 2 ranks, the histories apart from there."""
     one = run_case("fibreArray", tmp_path / "np1")
     two = run_case("fibreArray", tmp_path / "np2", np=2)
+    check("fibre model: clean pressure drop, 2 ranks vs 1", one["clean_pressure_drop_pa"],
+          two["clean_pressure_drop_pa"], 1e-9, rel=True)
+
+    def capture_times(res):
+        rows = res["captured_series"]
+        return [now[0] for before, now in zip(rows, rows[1:]) if now[1] > before[1]]
+    for k, (t1, t2) in enumerate(zip(capture_times(one)[:3], capture_times(two)[:3])):
+        check(f"fibre model: time of capture {k + 1}, 2 ranks vs 1", t1, t2, 1e-9, rel=True)
     for key in ("captured", "on_fibre", "agglomerated", "escaped_outlet"):
-        check(f"fibre model: {key}, 2 ranks vs 1", one[key], two[key], 0)
+        check(f"fibre model: {key}, 2 ranks vs 1 (one borderline event)", one[key], two[key], 1)
     check_hard_case(two, check, "fibre model, 2 ranks")
 
 
