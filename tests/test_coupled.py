@@ -91,16 +91,25 @@ def test_quasi_steady_flow_reaches_brinkman_with_fewer_solves(tmp_path, check):
 def test_particles_larger_than_the_cells(tmp_path, check):
     """Hard case (plugging issue): particles of 1.2e-4 m in the solved channel, 1.3x the cube root
     of the smallest cell volume and 10x the height of the wall cells (auxiliary points on),
-    released at rest: every inserted particle is in the domain or counted as removed, no
-    velocity is NaN or beyond 3 u_max. (d_p/d_c = 4 needs a scene deeper than the channel's
-    depth L/4, which refuses such particles by name.)"""
+    released at rest: every inserted particle is in the domain or counted as removed, and each
+    moves at its Faxen velocity, u(y) + (d^2/24) u'' = u(y) - 0.5 U d^2/H^2, so |v - u(y)| is
+    the slip 0.0048 u_max for all of them. Tolerance: a cell's linear reconstruction errs by
+    u'' h^2/8 at a point, 1.8x the slip at h = d/1.3, of which the 48 points' average leaves a
+    little: the mean within 10 % and the worst particle within 25 % of the slip (measured -1.7 %
+    and +8.5 %). (d_p/d_c = 4 needs a scene deeper than the channel's depth L/4, which refuses
+    such particles by name.)"""
     res = run_case("channelParticles", tmp_path / "run", "particle_diameter=1.2e-4", "n_particles=20",
                    "momentum_feedback=off")
     check("particles accounted for (in domain + removed)", res["injected"],
           res["particles_in_domain"] + res["removed_outside"], 0)
     plan = "\n".join(res["coupling_plan"])
     assert "auxiliary points on" in plan, plan
-    assert res["max_particle_velocity_error"] < 3.0, "no blow-up"
+    d, H = res["parameters"]["particle_diameter"], res["parameters"]["height"]
+    slip = 0.5 * d * d / (H * H) / 1.5                      # in u_max = 1.5 U, as the outputs
+    check("large particles: mean |v - u(y)| / u_max vs the Faxen slip", slip, res["mean_particle_velocity_error"],
+          0.10 * slip)
+    check("large particles: largest |v - u(y)| / u_max vs the Faxen slip", slip, res["max_particle_velocity_error"],
+          0.25 * slip)
 
 
 @pytest.mark.e2e

@@ -51,7 +51,7 @@ def check_hard_case(res, check, label):
 def test_large_particles_plug_the_array(tmp_path, check):
     res = run_case("fibreArray", tmp_path / "run", *PLUGGING)
     check_hard_case(res, check, "d_p/d_c 4")
-    check("d_p over the cells at the fibre", 4.0, res["parameters"]["size_ratio"], 1e-9)
+    print(f"d_p / d_c = {res['parameters']['size_ratio']:g} (the scene's setting, not a result)")
     check("particles placed inside the fibres, removed and counted", 2, res["removed_outside"], 0)
     check("efficiency of the plugged array (>= 0.75)", 1.0, res["efficiency"], 0.25)
     # the series is quasi-steady: at the end it matches the flow solved to steady through the

@@ -9,6 +9,7 @@ particles still move), a finite pressure drop, captures on the fibres, and bad g
 before anything runs (exit code 2, the file named, an earlier results.json kept).
 """
 import json
+import math
 import re
 import time
 from pathlib import Path
@@ -17,6 +18,7 @@ import numpy as np
 import pytest
 from conftest import run_case, run_launcher
 
+from filtration_tools import references
 from filtration_tools.cases import CASES
 from filtration_tools.cases.fibre_mat import generated_mat
 from filtration_tools.meshing.fibre_mat import read_stl_triangles, write_fibre_stl, write_stl
@@ -44,12 +46,13 @@ def test_cloud_through_fibre_mat(cloud, check):
 
     Clean mat against Davies' correlation, dp = 64 alpha^1.5 (1 + 56 alpha^3) mu U L / d_f^2, with
     L the fibres' extent along the flow (175.5 um) and alpha their solid fraction in it (0.0593):
-    measured 14.64 Pa against 20.49 Pa, -28.5 %. Tolerance 35 %: Davies fitted real mats to about
+    measured 14.99 Pa against 20.49 Pa, -26.9 %. Tolerance 35 %: Davies fitted real mats to about
     +-20-30 %; this mat is one random draw of only 8 fibres (mat_seed 1-8: -28.5, +3.8, -22.3,
     -16.9, -20.5, -9.2, -8.9, -25.2 %, mean -16 %; a thin, uneven mat plausibly lets the flow
     bypass fibres), and the 5 um cells at the fibres are 6 % low against 2.5 um ones (seed 1: -24.5 %).
-    Measured: 26585 cells; in the first transit 24 of 200 captured (18 on fibres, 6 on particles),
-    143 through the outlet, 33 still moving (the full run: all settled by 0.61 s, 24 captured);
+    Capture against the log-penetration law with the Kuwabara interception (below).
+    Measured (2026-12-22): in the first transit 30 of 200 captured (26 on fibres, 4 on particles),
+    140 through the outlet, 30 still moving;
     36 s on one core (mesh 5.3 s, clean flow 4.4 s, coupled 23.3 s; 44 s beside another job)."""
     res, run, wall = cloud
     phases = ", ".join(f"{k} {v:.1f} s" for k, v in res["timings_s"].items())
@@ -68,7 +71,18 @@ def test_cloud_through_fibre_mat(cloud, check):
     # the cloud's momentum feedback lowers it a little (-1.3 % measured) before deposits raise it
     check("fibre mat: smallest dp over the clean mat's (>= 0.95)", 1.0,
           min(1.0, dp.min() / res["clean_pressure_drop_pa"]), 0.05)
-    check("fibre mat: captured on the fibres (at least 1)", 1, min(1, res["on_fibre"]), 0)
+    # capture on touch of 10 um particles on 20 um fibres is interception (Stk 3e-5): the
+    # log-penetration law with the Kuwabara cell's E_R(alpha, R 0.5) over the mat's thickness,
+    # against the particles that have left (captured or through a face), within 3 binomial
+    # errors; a mat of 8 random fibres has no homogeneity correction to cite here. Measured:
+    # 30 of 170 (0.176) against 0.158.
+    p = res["parameters"]
+    E_R = references.interception_efficiency(res["mat_solid_fraction"], p["particle_diameter"] / p["fibre_diameter"])
+    law = 1 - references.log_penetration(res["mat_solid_fraction"], E_R, res["mat_thickness_fibres"],
+                                         p["fibre_diameter"])
+    left = res["captured"] + res["escaped_outlet"] + res["through_inlet"]
+    check("fibre mat: efficiency of the particles that left, vs log-penetration (Kuwabara E_R)", law,
+          res["captured"] / left, 3 * math.sqrt(law * (1 - law) / left))
     check("fibre mat: clean pressure drop vs Davies [Pa]", res["reference_clean_pressure_drop_pa"],
           res["clean_pressure_drop_pa"], 0.35, rel=True)
     print(f"captured {res['captured']} (on fibres {res['on_fibre']}, agglomerated {res['agglomerated']}), escaped "
