@@ -96,14 +96,18 @@ def test_inertial_capture_in_solved_square_cell(tmp_path, check, R, stk):
 @pytest.mark.validate
 @pytest.mark.parametrize("R,stk", INERTIAL)
 def test_inertial_capture_in_kuwabara_flow(tmp_path, check, R, stk):
-    """alpha 0.1: within 5 % plus two standard errors of the trajectory reference; point particles
-    (R 0) below the critical Stokes number 0.379 are never captured."""
+    """alpha 0.1, against the trajectory reference: the release is stratified, so within its
+    quantisation, two particles at the band edges, plus the reference's bisection (1e-5 in E).
+    Measured within 5e-4 (relative) but at R 0.01, Stk 0.1 (-4 %: 8 particles captured, the two
+    particles are 25 %); the scheme's error at the default step is below 1e-4
+    (test_kuwabara_inertial_capture_does_not_depend_on_the_step). Point particles (R 0) below the
+    critical Stokes number 0.379 are never captured."""
     alpha = 0.1
     res = run_single_fibre(tmp_path, "kuwabara", alpha, R, stk, references.inertial_efficiency(alpha, max(R, 0.1), stk))
     R_run = res["parameters"]["R"]                       # R 0 runs as 0.01 (single_fibre.POINT_R)
     E = references.inertial_efficiency(alpha, R_run, stk)
     check(f"E, kuwabara, alpha {alpha}, R {R_run}, Stk {stk}", E, res["efficiency"],
-          0.05 * E + 2 * res["efficiency_stderr"])
+          2.0 / max(res["captured"], 1) * E + 1e-5)
     if R == 0.0 and stk < references.critical_stokes_number(alpha):
         # below Stk_c point particles never reach the fibre; the run's R 0.01 particles are
         # caught only by interception plus its inertial gain, both in the reference above
