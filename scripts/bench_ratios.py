@@ -106,11 +106,16 @@ def main() -> None:
 
     # the flow solve's own time: the coupled run's rest also holds the set-up and the time loop's
     # bookkeeping, which quasi-steady flow does not change
-    every = fastest(args.repeats, lambda k: (lambda r: (r["flow_time_s"], r))(
-        run_scene("channelParticles", out / f"brinkman-every-{k}", BRINKMAN)))
+    def brinkman(name: str, q: float) -> tuple[float, dict[str, Any]]:
+        """The fastest of the repeats of the Brinkman cloud at quasi_steady q: (flow_time_s, results)."""
+        def once(k: int) -> tuple[float, dict[str, Any]]:
+            res = run_scene("channelParticles", out / f"brinkman-{name}-{k}", BRINKMAN + [f"quasi_steady={q}"])
+            return res["flow_time_s"], res
+        return fastest(args.repeats, once)
+
+    every = brinkman("every", 0.0)
     for q in (1e-6, 1e-5, 1e-4, 1e-3):
-        quasi = fastest(args.repeats, lambda k, q=q: (lambda r: (r["flow_time_s"], r))(
-            run_scene("channelParticles", out / f"brinkman-quasi-{q:g}-{k}", BRINKMAN + [f"quasi_steady={q}"])))
+        quasi = brinkman(f"quasi-{q:g}", q)
         ratio = quasi[0] / every[0]
         change = abs(quasi[1]["coupled_pressure_drop_pa"] / every[1]["coupled_pressure_drop_pa"] - 1)
         target = q == 1e-4
