@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <vector>
 #include "auxiliary_points.h"
+#include "particle_state.h"
 
 namespace Filtration {
 
@@ -82,7 +83,8 @@ public:
   Vec3 takeFluidImpulse(int i)
   {
     double *a = required(fluidImpulse_) + 3 * i;
-    const Vec3 J = {a[0], a[1], a[2]};
+    const bool unset = a[0] == FLUID_IMPULSE_UNSET;  // created since the last run: none yet
+    const Vec3 J = unset ? Vec3{0, 0, 0} : Vec3{a[0], a[1], a[2]};
     a[0] = a[1] = a[2] = 0.0;
     return J;
   }

@@ -26,6 +26,10 @@ constexpr const char *CONTACT_FORCE_PROPERTY = "filtrationContactForce";
 constexpr const char *FLUID_VELOCITY_PROPERTY = "filtrationFluidVelocity";
 constexpr const char *FLUID_FORCE_PROPERTY = "filtrationFluidForce";
 constexpr const char *FLUID_IMPULSE_PROPERTY = "filtrationFluidImpulse";
+// the fluid impulse of a particle created since the last run (no half kick yet): as a value no
+// impulse reaches, so fix filtration/drag can tell the particles inserted within a run
+constexpr double FLUID_IMPULSE_UNSET = 1e300;
+constexpr const char *FLUID_IMPULSE_UNSET_TEXT = "1e300";
 constexpr const char *COUPLING_CELL_PROPERTY = "filtrationCouplingCell";
 
 }  // namespace Filtration

@@ -14,6 +14,7 @@
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
+#include "neighbor.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -81,6 +82,7 @@ FixFiltrationDrag::FixFiltrationDrag(LAMMPS *lmp, int narg, char **arg)
   if (integrates && !atom->sphere_flag)
     error->all(FLERR, "fix filtration/drag integrate yes needs atom_style granular (sphere)");
   time_integrate = integrates ? 1 : 0;
+  balanced = integrates && coupled;
   buoyant = g_buoyancy[0] != 0.0 || g_buoyancy[1] != 0.0 || g_buoyancy[2] != 0.0;
   reynoldsDependent = Filtration::dragDependsOnRe(law);
   // buoyancy -rho_f V g = -(rho_f pi/6 g) d^3
@@ -110,7 +112,7 @@ void FixFiltrationDrag::post_create()
     return modify->add_fix_property_atom(8 + n, const_cast<char **>(fixarg), style);
   };
   fluidVelocity = vectorProperty(Filtration::FLUID_VELOCITY_PROPERTY, 3, "0");
-  fluidImpulse = vectorProperty(Filtration::FLUID_IMPULSE_PROPERTY, 3, "0");
+  fluidImpulse = vectorProperty(Filtration::FLUID_IMPULSE_PROPERTY, 3, Filtration::FLUID_IMPULSE_UNSET_TEXT);
   fluidForce = vectorProperty(Filtration::FLUID_FORCE_PROPERTY, 3, "0");
   // [owner rank, cell] of the last sample; -1: never sampled (a particle new to the coupling)
   vectorProperty(Filtration::COUPLING_CELL_PROPERTY, 2, "-1");
@@ -179,6 +181,16 @@ void FixFiltrationDrag::growDrag()
   nmax = atom->nmax;
 }
 
+namespace {
+// nve/sphere's rotation kick, omega += dt/2 T / I (dtirot = dt/2 / I); a torque-free particle (the
+// plugin's models exert none) leaves omega untouched, so its array is not streamed for nothing
+inline void kickRotation(double *omega, const double *T, double dtirot)
+{
+  if (T[0] == 0.0 && T[1] == 0.0 && T[2] == 0.0) return;
+  for (int k = 0; k < 3; ++k) omega[k] += dtirot * T[k];
+}
+}  // namespace
+
 // One half kick h = dt/2. The per-particle properties are read through their contiguous storage
 // (property/atom arrays are one block) and everything of a particle is done in one visit: this
 // loop is most of a drag-only DEM step (on the Stokes path one division, 1/beta, and no square
@@ -188,9 +200,32 @@ void FixFiltrationDrag::growDrag()
 template <bool Integrates, bool Initial> void FixFiltrationDrag::halfStep()
 {
   if (!Integrates) growDrag();
+  const double h_half = 0.5 * update->dt;
+  // the impulse balance (header): entered at a run's first half kick, on every rank alike
+  const bool balance = Integrates && balanced && !generalKernel;
+  const bool entering = balance && !inBalance;
+  if (entering) {
+    inBalance = true;
+    balanceTime = 0.0;
+  } else if (balance && !Initial && neighbor->ago == 0) {
+    adoptNewParticles();  // particles are inserted only on steps that re-neighbour
+  }
+  struct BalanceClock  // the half kick's time, counted also on a rank without particles
+  {
+    double &t, dt;
+    ~BalanceClock() { t += dt; }
+  } clock{balanceTime, balance ? h_half : 0.0};
   const int nlocal = atom->nlocal;
   if (nlocal == 0) {
     maxRe = 0.0;
+    return;
+  }
+  if (Integrates && coupled && !generalKernel && !reynoldsDependent && law != Filtration::DragLaw::none &&
+      jumps.empty() && groupbit == 1 && !(state && (!contacts || contacts->heldOnRank() > 0))) {
+    if (entering)
+      stokesHalfStep<Initial, true>();
+    else
+      stokesHalfStep<Initial, false>();
     return;
   }
   const double dt = update->dt, h = 0.5 * dt, inv_h = 1.0 / h;
@@ -253,7 +288,18 @@ template <bool Integrates, bool Initial> void FixFiltrationDrag::halfStep()
       for (int k = 0; k < 3; ++k) vnew[k] = vi[k] + h_m * Fall[k];
     }
     for (int k = 0; k < 3; ++k) {
-      if (J) J[3 * i + k] += (Fdrag[k] + Fp[3 * i + k]) * h;
+      if (J) {
+        const int ik = 3 * i + k;
+        const double dJ = (Fdrag[k] + Fp[ik]) * h;
+        if (balance) {
+          // the balance P = J - m v + t F_b: dP = dJ - m dv + h F_b (held: dv = 0)
+          const double v_set = held ? vi[k] : vnew[k];
+          const double P = entering ? impulseOrZero(J[ik]) - m * vi[k] : J[ik];
+          J[ik] = P + dJ - m * (v_set - vi[k]) + h * buoyancyPerD3[k] * d3;
+        } else {
+          J[ik] = impulseOrZero(J[ik]) + dJ;
+        }
+      }
       if (Integrates) {
         if (!held) vi[k] = vnew[k];  // held: at rest (fix filtration/state)
       } else {
@@ -264,16 +310,98 @@ template <bool Integrates, bool Initial> void FixFiltrationDrag::halfStep()
     if (Integrates) {
       if (Initial)
         for (int k = 0; k < 3; ++k) x[3 * i + k] += dt * vi[k];
-      // nve/sphere's rotation; a torque-free particle (the plugin's models exert none) leaves
-      // omega untouched, so the arrays of angular velocity are not streamed for nothing
-      const double *Ti = torque + 3 * i;
-      if (Ti[0] != 0.0 || Ti[1] != 0.0 || Ti[2] != 0.0) {
-        const double dtirot = dtfrot / (radius[i] * radius[i] * m);
-        for (int k = 0; k < 3; ++k) omega[3 * i + k] += dtirot * Ti[k];
-      }
+      kickRotation(omega + 3 * i, torque + 3 * i, dtfrot / (radius[i] * radius[i] * m));
     }
   }
   maxRe = rho_f / mu * std::sqrt(max_wd2);  // reduced over the ranks only when asked (compute_vector)
+}
+
+// The half kick of halfStep<true, Initial> for the commonest step: Stokes drag, coupled, every
+// atom of the fix, none held on this rank. The same velocities to the bit (relaxStep's two
+// branches inline). The impulse balance changes by dP = (F_drag + F_p) h - m dv + h F_b = -h F_o,
+// F_o the step's other forces: a drag-only particle's balance is not touched at all. Everything
+// the loop needs is a local (no member reloaded after the stores), so it streams the arrays at
+// about nve/sphere's cost (docs/coupling.md).
+template <bool Initial, bool Entering> void FixFiltrationDrag::stokesHalfStep()
+{
+  const int nlocal = atom->nlocal;
+  const double dt = update->dt, h = 0.5 * dt;
+  double *__restrict v = atom->v[0];
+  double *__restrict x = atom->x[0];
+  double *__restrict omega = atom->omega[0];
+  const double *__restrict f = atom->f[0];
+  const double *__restrict torque = atom->torque[0];
+  const double *__restrict radius = atom->radius;
+  const double *__restrict rmass = atom->rmass;
+  double *__restrict J = fluidImpulse->array_atom[0];
+  const double *__restrict Fp = fluidForce->array_atom[0];
+  const double *__restrict U = fluidVelocity->array_atom[0];
+  const double scale = flowScale, beta_per_d = stokesBeta(1.0);  // beta is linear in d
+  const double b[3] = {buoyancyPerD3[0], buoyancyPerD3[1], buoyancyPerD3[2]};
+  const double dtfrot = 0.5 * dt * force->ftm2v / (domain->dimension == 2 ? 0.5 : 0.4);
+  double max_wd2 = 0.0;
+  for (int i = 0; i < nlocal; ++i) {
+    const double m = rmass[i], d = 2.0 * radius[i], d3 = d * d * d;
+    const double beta = beta_per_d * d, inv_beta = 1.0 / beta, hb = h * beta;
+    // 1 - e of the half kick: 1 to the last bit beyond h/tau 40 (relaxStep)
+    const bool relaxed_fully = hb > 40.0 * m;
+    const double relaxed = relaxed_fully ? 1.0 : -std::expm1(-hb / m);
+    double w2 = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      const int ik = 3 * i + k;
+      const double uf = scale * U[ik], vk = v[ik];
+      const double Fb = b[k] * d3, Fall = f[ik] + (Fp[ik] + Fb);  // halfStep's sum, to the bit
+      const double Ue = uf + Fall * inv_beta;
+      const double vn = relaxed_fully ? Ue : vk + relaxed * (Ue - vk);
+      w2 += (uf - vk) * (uf - vk);
+      if (Entering)
+        J[ik] = impulseOrZero(J[ik]) - m * vk - h * f[ik];
+      else if (f[ik] != 0.0)
+        J[ik] -= h * f[ik];
+      v[ik] = vn;
+      if (Initial) x[ik] += dt * vn;
+    }
+    max_wd2 = std::max(max_wd2, w2 * d * d);
+    kickRotation(omega + 3 * i, torque + 3 * i, dtfrot / (radius[i] * radius[i] * m));
+  }
+  maxRe = rho_f / mu * std::sqrt(max_wd2);
+}
+
+// Particles inserted since the balance was entered carry the property's default (unset): their
+// impulse starts at 0, so their balance at t is -m v + t F_b.
+void FixFiltrationDrag::adoptNewParticles()
+{
+  double *J = fluidImpulse->array_atom[0];
+  const double *v = atom->v[0];
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (J[3 * i] != Filtration::FLUID_IMPULSE_UNSET || !(atom->mask[i] & groupbit)) continue;
+    const double m = atom->rmass[i], d = 2.0 * atom->radius[i];
+    for (int k = 0; k < 3; ++k) J[3 * i + k] = -m * v[3 * i + k] + balanceTime * buoyancyPerD3[k] * d * d * d;
+  }
+}
+
+// The run is over: the balance back to the impulse, J = P + m v - t F_b, for the coupling layer.
+void FixFiltrationDrag::post_run()
+{
+  if (!inBalance) return;
+  inBalance = false;
+  double *J = fluidImpulse->array_atom[0];
+  const double *v = atom->v[0];
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(atom->mask[i] & groupbit)) continue;  // kept as the impulse: this fix does not kick them
+    const double m = atom->rmass[i], d = 2.0 * atom->radius[i], d3 = d * d * d;
+    for (int k = 0; k < 3; ++k) {
+      const int ik = 3 * i + k;
+      J[ik] = J[ik] + m * v[ik] - balanceTime * buoyancyPerD3[k] * d3;
+    }
+  }
+}
+
+void FixFiltrationDrag::beforeHold(int i)
+{
+  // the fibre or wall that stops the particle takes its momentum, not the fluid: J is kept
+  if (!inBalance || !(atom->mask[i] & groupbit)) return;
+  for (int k = 0; k < 3; ++k) fluidImpulse->array_atom[i][k] += atom->rmass[i] * atom->v[i][k];
 }
 
 // At an upward jump of the law (dragJumps) with an external force between the drags just below
@@ -351,6 +479,12 @@ int FixFiltrationDrag::modify_param(int narg, char **arg)
     if (narg < 2) error->all(FLERR, "fix_modify filtration/drag scale needs a factor");
     flowScale = force->numeric(FLERR, arg[1]);
     if (!(flowScale >= 0.0)) error->all(FLERR, "fix_modify filtration/drag scale: the factor must be >= 0");
+    return 2;
+  }
+  if (narg >= 1 && strcmp(arg[0], "kernel") == 0) {
+    if (narg < 2 || (strcmp(arg[1], "general") != 0 && strcmp(arg[1], "auto") != 0))
+      error->all(FLERR, "fix_modify filtration/drag kernel: general or auto");
+    generalKernel = strcmp(arg[1], "general") == 0;
     return 2;
   }
   if (narg < 1 || strcmp(arg[0], "velocity") != 0) return 0;

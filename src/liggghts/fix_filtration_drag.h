@@ -39,6 +39,12 @@
    times (docs/coupling.md, DEM cost). The group must not be integrated by another fix
    (nve/sphere: checked); f then holds the other forces only (a dump of fx shows no drag).
    integrate no (default): fix nve/sphere integrates; this fix adds its drag to f.
+   integrate yes with flow coupled: within a run the impulse property holds the balance
+   P = J - m v + t F_b (touched only by non-fluid forces), turned back into J after the run
+   (post_run); see impulse balance below and docs/coupling.md.
+   fix_modify ID kernel general|auto: general, the general half kick and the plain impulse sum
+   (the reference of tests/cpp/test_dem_host.cpp); auto (default), the Stokes kernel where it
+   applies.
 */
 #ifndef FILTRATION_FIX_DRAG_H
 #define FILTRATION_FIX_DRAG_H
@@ -47,6 +53,7 @@
 #include "fix.h"
 #include "drag_laws.h"
 #include "step_relaxation.h"
+#include "particle_state.h"
 
 namespace LAMMPS_NS {
 
@@ -73,6 +80,9 @@ public:
   //- the step of local atom i over dt under drag and its other forces (those in atom->f plus this
   //  fix's buoyancy and fluid force), without contact forces
   Filtration::StepRelaxation freeStep(int i, double dt) const;
+  //- fix filtration/state is about to set local atom i at rest: its momentum is not the fluid's
+  void beforeHold(int i);
+  void post_run();
 
 private:
   Filtration::DragLaw law;
@@ -97,6 +107,22 @@ private:
   //- one half kick of the drag (and with Integrates, of the whole velocity Verlet step: Initial
   //  also moves the particles); without Integrates the drag force goes into f for nve/sphere
   template <bool Integrates, bool Initial> void halfStep();
+  //- halfStep<true, Initial> for Stokes drag, coupled, all atoms, none held: the loop alone
+  template <bool Initial, bool Entering> void stokesHalfStep();
+  //- impulse balance (integrate yes, coupled): within a run the impulse property holds
+  //  P = J - m v + t F_b (t the run's time so far, F_b buoyancy) instead of J, the sum of
+  //  (F_drag + F_p) h. A half kick changes it by -h F_o (F_o the step's other forces), so a
+  //  drag-only particle's is not touched between the run's first half kick, which enters it,
+  //  and post_run, which turns it back into J. Exact as long as velocities change only by the
+  //  half kicks and by fix filtration/state's hold (beforeHold); docs/coupling.md.
+  bool balanced = false;  // integrate yes and flow coupled: the impulse is kept as the balance
+  bool inBalance = false;
+  double balanceTime = 0.0;
+  void adoptNewParticles();
+  static double impulseOrZero(double J) { return J == Filtration::FLUID_IMPULSE_UNSET ? 0.0 : J; }
+  //- fix_modify kernel general: the general half kick and the plain impulse sum, no balance (the
+  //  reference the balance and stokesHalfStep are checked against, tests/cpp/test_dem_host.cpp)
+  bool generalKernel = false;
   void growDrag();
   void checkSingleIntegrator();
   //- beta = 3 pi mu d phi(Re) of local atom i in the fluid velocity uf
@@ -104,9 +130,11 @@ private:
   //- beta of a sphere of diameter d at (|u_f - v| d)^2 = wd2 (a law without Re: no square root)
   double betaOf(double d, double wd2) const
   {
-    const double stokes = law == Filtration::DragLaw::none ? 0.0 : 3.0 * M_PI * mu * d;
+    const double stokes = stokesBeta(d);
     return reynoldsDependent ? stokes * Filtration::dragCorrection(law, rho_f / mu * std::sqrt(wd2)) : stokes;
   }
+  //- the Stokes drag coefficient 3 pi mu d (0 for law none), linear in d
+  double stokesBeta(double d) const { return law == Filtration::DragLaw::none ? 0.0 : 3.0 * M_PI * mu * d; }
   double buoyancyPerD3[3] = {0.0, 0.0, 0.0};  // buoyancy over d^3, -rho_f pi/6 g [kg/m^3 m/s^2]
   bool buoyant = false;                       // g_buoyancy is not zero
   bool reynoldsDependent = true;              // phi depends on Re (all laws but stokes and none)

@@ -131,6 +131,7 @@ void FixFiltrationState::pre_initial_integrate() { holdAll(); }
 
 void FixFiltrationState::hold(int i)
 {
+  if (drag) drag->beforeHold(i);
   for (int k = 0; k < 3; ++k) {
     atom->v[i][k] = atom->f[i][k] = 0.0;
     if (atom->omega) atom->omega[i][k] = 0.0;

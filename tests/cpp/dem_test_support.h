@@ -22,12 +22,14 @@ inline void openDeck(Filtration::DemHost &dem, const std::string &lo, const std:
     if (!line.empty()) dem.command(line);
 }
 
-//- Coupled Stokes drag and the integrator: what every coupler test deck ends with.
-inline void coupledDrag(Filtration::DemHost &dem, double mu, double rho_f, double dt)
+//- Coupled Stokes drag and the integrator: what every coupler test deck ends with. integrates:
+//  the drag fix integrates (integrate yes, as the scene decks; its impulse balance) instead of
+//  nve/sphere beside it.
+inline void coupledDrag(Filtration::DemHost &dem, double mu, double rho_f, double dt, bool integrates = false)
 {
   dem.command("fix drag all filtration/drag law stokes mu " + std::to_string(mu) + " rho_f " + std::to_string(rho_f) +
-              " flow coupled");
-  dem.command("fix integrate all nve/sphere");
+              " flow coupled" + (integrates ? " integrate yes" : ""));
+  if (!integrates) dem.command("fix integrate all nve/sphere");
   dem.command("timestep " + std::to_string(dt));
 }
 

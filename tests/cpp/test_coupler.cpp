@@ -14,7 +14,8 @@
 
 using namespace Filtration;
 
-TEST(Coupler, UniformFlowRelaxationConservationAndRemoval)
+namespace {
+void relaxConserveAndRemove(bool integrates)
 {
   const double mu = 0.05, rho_f = 850.0, rho_p = 2500.0, d = 1e-5;
   const double tau = rho_p * d * d / (18 * mu), dt = 10 * tau;
@@ -28,7 +29,7 @@ TEST(Coupler, UniformFlowRelaxationConservationAndRemoval)
                 std::to_string(pos(rng)) + " units box");
   dem.command("create_atoms 1 single 1.5e-3 5e-4 5e-4 units box");  // outside the fluid
   dem.command("set type 1 diameter " + std::to_string(d) + " density " + std::to_string(rho_p));
-  FiltrationTest::coupledDrag(dem, mu, rho_f, dt);
+  FiltrationTest::coupledDrag(dem, mu, rho_f, dt, integrates);
 
   CartesianField fluid(
       {0, 0, 0}, {1e-3, 1e-3, 1e-3}, {8, 8, 8}, rho_f, [U](const Vec3 &) { return U; },
@@ -67,6 +68,13 @@ TEST(Coupler, UniformFlowRelaxationConservationAndRemoval)
   for (int k = 0; k < 3; ++k)
     EXPECT_NEAR(fromCells[k], coupler.lastFluidForce()[k], 1e-12 * std::fabs(gained[k]) / (5 * dt) + 1e-30);
 }
+}  // namespace
+
+// nve/sphere integrates, the drag fix adds its force and sums the impulse
+TEST(Coupler, UniformFlowRelaxationConservationAndRemoval) { relaxConserveAndRemove(false); }
+
+// the drag fix integrates (integrate yes, every scene deck): its impulse balance
+TEST(Coupler, UniformFlowRelaxationConservationAndRemovalIntegrated) { relaxConserveAndRemove(true); }
 
 // A particle of 4 cells in fluid held at rest by a body force against a linear pressure field:
 // auxiliary points give the pressure force -V grad p (paper and undisturbedStress alike), and the
