@@ -210,22 +210,24 @@ template <bool Integrates, bool Initial> void FixFiltrationDrag::halfStep()
   } else if (balance && !Initial && neighbor->ago == 0) {
     adoptNewParticles();  // particles are inserted only on steps that re-neighbour
   }
-  struct BalanceClock  // the half kick's time, counted also on a rank without particles
-  {
-    double &t, dt;
-    ~BalanceClock() { t += dt; }
-  } clock{balanceTime, balance ? h_half : 0.0};
+  if (balance) balanceTime += h_half;  // the time after this half kick, counted on every rank
+  // the run's last half kick turns the balance back into the impulse (post_run: a run cut short)
+  const bool leaving = balance && !Initial && update->ntimestep == update->laststep;
   const int nlocal = atom->nlocal;
   if (nlocal == 0) {
     maxRe = 0.0;
+    inBalance = inBalance && !leaving;
     return;
   }
   if (Integrates && coupled && !generalKernel && !reynoldsDependent && law != Filtration::DragLaw::none &&
       jumps.empty() && groupbit == 1 && !(state && (!contacts || contacts->heldOnRank() > 0))) {
     if (entering)
-      stokesHalfStep<Initial, true>();
+      stokesHalfStep<Initial, BalanceStep::enter>();
+    else if (leaving)
+      stokesHalfStep<Initial, BalanceStep::leave>();
     else
-      stokesHalfStep<Initial, false>();
+      stokesHalfStep<Initial, BalanceStep::keep>();
+    inBalance = inBalance && !leaving;
     return;
   }
   const double dt = update->dt, h = 0.5 * dt, inv_h = 1.0 / h;
@@ -314,6 +316,7 @@ template <bool Integrates, bool Initial> void FixFiltrationDrag::halfStep()
     }
   }
   maxRe = rho_f / mu * std::sqrt(max_wd2);  // reduced over the ranks only when asked (compute_vector)
+  if (leaving) leaveBalance();
 }
 
 // The half kick of halfStep<true, Initial> for the commonest step: Stokes drag, coupled, every
@@ -322,7 +325,7 @@ template <bool Integrates, bool Initial> void FixFiltrationDrag::halfStep()
 // F_o the step's other forces: a drag-only particle's balance is not touched at all. Everything
 // the loop needs is a local (no member reloaded after the stores), so it streams the arrays at
 // about nve/sphere's cost (docs/coupling.md).
-template <bool Initial, bool Entering> void FixFiltrationDrag::stokesHalfStep()
+template <bool Initial, FixFiltrationDrag::BalanceStep Step> void FixFiltrationDrag::stokesHalfStep()
 {
   const int nlocal = atom->nlocal;
   const double dt = update->dt, h = 0.5 * dt;
@@ -337,6 +340,7 @@ template <bool Initial, bool Entering> void FixFiltrationDrag::stokesHalfStep()
   const double *__restrict Fp = fluidForce->array_atom[0];
   const double *__restrict U = fluidVelocity->array_atom[0];
   const double scale = flowScale, beta_per_d = stokesBeta(1.0);  // beta is linear in d
+  const double t = balanceTime;                                  // after this half kick
   const double b[3] = {buoyancyPerD3[0], buoyancyPerD3[1], buoyancyPerD3[2]};
   const double dtfrot = 0.5 * dt * force->ftm2v / (domain->dimension == 2 ? 0.5 : 0.4);
   double max_wd2 = 0.0;
@@ -354,8 +358,10 @@ template <bool Initial, bool Entering> void FixFiltrationDrag::stokesHalfStep()
       const double Ue = uf + Fall * inv_beta;
       const double vn = relaxed_fully ? Ue : vk + relaxed * (Ue - vk);
       w2 += (uf - vk) * (uf - vk);
-      if (Entering)
+      if (Step == BalanceStep::enter)
         J[ik] = impulseOrZero(J[ik]) - m * vk - h * f[ik];
+      else if (Step == BalanceStep::leave)
+        J[ik] = J[ik] - h * f[ik] + m * vn - t * Fb;  // back to the impulse
       else if (f[ik] != 0.0)
         J[ik] -= h * f[ik];
       v[ik] = vn;
@@ -380,10 +386,15 @@ void FixFiltrationDrag::adoptNewParticles()
   }
 }
 
-// The run is over: the balance back to the impulse, J = P + m v - t F_b, for the coupling layer.
+// A run cut short (its last half kick did not leave the balance): back to the impulse.
 void FixFiltrationDrag::post_run()
 {
-  if (!inBalance) return;
+  if (inBalance) leaveBalance();
+}
+
+// The balance back to the impulse, J = P + m v - t F_b, for the coupling layer.
+void FixFiltrationDrag::leaveBalance()
+{
   inBalance = false;
   double *J = fluidImpulse->array_atom[0];
   const double *v = atom->v[0];

@@ -40,8 +40,8 @@
    (nve/sphere: checked); f then holds the other forces only (a dump of fx shows no drag).
    integrate no (default): fix nve/sphere integrates; this fix adds its drag to f.
    integrate yes with flow coupled: within a run the impulse property holds the balance
-   P = J - m v + t F_b (touched only by non-fluid forces), turned back into J after the run
-   (post_run); see impulse balance below and docs/coupling.md.
+   P = J - m v + t F_b (touched only by non-fluid forces), turned back into J by the run's last
+   half kick; see impulse balance below and docs/coupling.md.
    fix_modify ID kernel general|auto: general, the general half kick and the plain impulse sum
    (the reference of tests/cpp/test_dem_host.cpp); auto (default), the Stokes kernel where it
    applies.
@@ -108,17 +108,19 @@ private:
   //  also moves the particles); without Integrates the drag force goes into f for nve/sphere
   template <bool Integrates, bool Initial> void halfStep();
   //- halfStep<true, Initial> for Stokes drag, coupled, all atoms, none held: the loop alone
-  template <bool Initial, bool Entering> void stokesHalfStep();
+  enum class BalanceStep { enter, keep, leave };  // the run's first half kick, the others, its last
+  template <bool Initial, BalanceStep Step> void stokesHalfStep();
   //- impulse balance (integrate yes, coupled): within a run the impulse property holds
   //  P = J - m v + t F_b (t the run's time so far, F_b buoyancy) instead of J, the sum of
   //  (F_drag + F_p) h. A half kick changes it by -h F_o (F_o the step's other forces), so a
   //  drag-only particle's is not touched between the run's first half kick, which enters it,
-  //  and post_run, which turns it back into J. Exact as long as velocities change only by the
+  //  and its last, which turns it back into J (post_run, if the run ends early). Exact as long as velocities change only by the
   //  half kicks and by fix filtration/state's hold (beforeHold); docs/coupling.md.
   bool balanced = false;  // integrate yes and flow coupled: the impulse is kept as the balance
   bool inBalance = false;
   double balanceTime = 0.0;
   void adoptNewParticles();
+  void leaveBalance();
   static double impulseOrZero(double J) { return J == Filtration::FLUID_IMPULSE_UNSET ? 0.0 : J; }
   //- fix_modify kernel general: the general half kick and the plain impulse sum, no balance (the
   //  reference the balance and stokesHalfStep are checked against, tests/cpp/test_dem_host.cpp)

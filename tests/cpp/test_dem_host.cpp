@@ -76,7 +76,8 @@ TEST(DemHost, FirstRunKeepsTheCouplingSamples)
 // The impulse balance and the Stokes kernel of fix filtration/drag (integrate yes) against the
 // general kernel with the plain impulse sum (fix_modify kernel general), on particles that hit a
 // wall and bounce (elasticity 0.5), are captured on the other (held at rest from then on), feel
-// buoyancy, and are inserted in the middle of a run with a velocity of their own: the same
+// buoyancy, relax slowly (one heavy particle, dt/tau 0.9) and are inserted in the middle of a run
+// with a velocity of their own: the same
 // velocities to the bit and the same fluid impulse per particle to rounding, run after run.
 TEST(DemHost, ImpulseBalanceMatchesThePlainImpulseSum)
 {
@@ -104,6 +105,7 @@ TEST(DemHost, ImpulseBalanceMatchesThePlainImpulseSum)
           "create_atoms 1 single 8e-4 5e-4 3e-4 units box",
           "create_atoms 1 single 3e-4 3e-5 7e-4 units box",
           "set type 1 diameter 1e-5 density 2500",
+          "set atom 3 diameter 5e-5 density 8000",  // tau 2.2e-5 s ~ dt: still relaxing at the runs' ends
           "fix pts all particletemplate/sphere 15485863 volume_limit 1e-30 atom_type 1 density constant 2500 "
           "radius constant 5e-6",
           "fix pdd all particledistribution/discrete 32452843 1 pts 1.0",
@@ -124,7 +126,7 @@ TEST(DemHost, ImpulseBalanceMatchesThePlainImpulseSum)
                    "insert_every once overlapcheck yes all_in yes particles_in_region 4 region release");
     for (Filtration::DemHost *h : {fast, plain}) {
       for (int i = 0; i < h->nLocal(); ++i) h->setFluidVelocity(i, flows[(h->tag(i) - 1) % 4]);
-      h->run(7);
+      h->run(run == 0 ? 2 : 7);  // the first run ends before any capture: the Stokes kernel throughout
     }
     ASSERT_EQ(fast->nLocal(), plain->nLocal());
     held = 0;
