@@ -181,6 +181,10 @@ void FixFiltrationDrag::growDrag()
   nmax = atom->nmax;
 }
 
+// nve/sphere's rotation factor dt/2 ftm2v / (I / (m r^2)), I = 0.4 m r^2 (0.5 for discs)
+double FixFiltrationDrag::rotationFactor(double dt) const
+{ return 0.5 * dt * force->ftm2v / (domain->dimension == 2 ? 0.5 : 0.4); }
+
 namespace {
 // nve/sphere's rotation kick, omega += dt/2 T / I (dtirot = dt/2 / I); a torque-free particle (the
 // plugin's models exert none) leaves omega untouched, so its array is not streamed for nothing
@@ -200,7 +204,7 @@ inline void kickRotation(double *omega, const double *T, double dtirot)
 template <bool Integrates, bool Initial> void FixFiltrationDrag::halfStep()
 {
   if (!Integrates) growDrag();
-  const double h_half = 0.5 * update->dt;
+  const double dt = update->dt, h = 0.5 * dt, inv_h = 1.0 / h;
   // the impulse balance (header): entered at a run's first half kick, on every rank alike
   const bool balance = Integrates && balanced && !generalKernel;
   const bool entering = balance && !inBalance;
@@ -210,7 +214,7 @@ template <bool Integrates, bool Initial> void FixFiltrationDrag::halfStep()
   } else if (balance && !Initial && neighbor->ago == 0) {
     adoptNewParticles();  // particles are inserted only on steps that re-neighbour
   }
-  if (balance) balanceTime += h_half;  // the time after this half kick, counted on every rank
+  if (balance) balanceTime += h;  // the time after this half kick, counted on every rank
   // the run's last half kick turns the balance back into the impulse (post_run: a run cut short)
   const bool leaving = balance && !Initial && update->ntimestep == update->laststep;
   const int nlocal = atom->nlocal;
@@ -230,7 +234,6 @@ template <bool Integrates, bool Initial> void FixFiltrationDrag::halfStep()
     inBalance = inBalance && !leaving;
     return;
   }
-  const double dt = update->dt, h = 0.5 * dt, inv_h = 1.0 / h;
   // the per-atom arrays as their contiguous blocks, not aliasing each other
   double *__restrict v = atom->v[0];
   double *__restrict f = atom->f[0];
@@ -247,8 +250,7 @@ template <bool Integrates, bool Initial> void FixFiltrationDrag::halfStep()
   // immobilised particles are looked up only where the state fix holds some on this rank
   const double *__restrict state_atom = state && (!contacts || contacts->heldOnRank() > 0) ? state->vector_atom : NULL;
   const bool everyAtom = groupbit == 1;  // group all: no mask test
-  // nve/sphere's rotation factor (I = 0.4 m r^2, 0.5 for discs)
-  const double dtfrot = 0.5 * dt * force->ftm2v / (domain->dimension == 2 ? 0.5 : 0.4);
+  const double dtfrot = rotationFactor(dt);
   double max_wd2 = 0.0;  // the largest (|u_f - v| d)^2: Re = rho_f/mu sqrt of it
   for (int i = 0; i < nlocal; ++i) {
     if (!everyAtom && !(mask[i] & groupbit)) continue;
@@ -342,7 +344,7 @@ template <bool Initial, FixFiltrationDrag::BalanceStep Step> void FixFiltrationD
   const double scale = flowScale, beta_per_d = stokesBeta(1.0);  // beta is linear in d
   const double t = balanceTime;                                  // after this half kick
   const double b[3] = {buoyancyPerD3[0], buoyancyPerD3[1], buoyancyPerD3[2]};
-  const double dtfrot = 0.5 * dt * force->ftm2v / (domain->dimension == 2 ? 0.5 : 0.4);
+  const double dtfrot = rotationFactor(dt);
   double max_wd2 = 0.0;
   for (int i = 0; i < nlocal; ++i) {
     const double m = rmass[i], d = 2.0 * radius[i], d3 = d * d * d;

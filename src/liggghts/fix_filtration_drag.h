@@ -121,6 +121,7 @@ private:
   double balanceTime = 0.0;
   void adoptNewParticles();
   void leaveBalance();
+  double rotationFactor(double dt) const;  // dt/2 over I/(m r^2): omega += it T / (m r^2)
   static double impulseOrZero(double J) { return J == Filtration::FLUID_IMPULSE_UNSET ? 0.0 : J; }
   //- fix_modify kernel general: the general half kick and the plain impulse sum, no balance (the
   //  reference the balance and stokesHalfStep are checked against, tests/cpp/test_dem_host.cpp)
