@@ -146,9 +146,11 @@ public:
     }
   }
 
-  //- Reference coordinates of x (Newton on the bilinear map); false if it did not converge
+  //- Reference coordinates of x: the bilinear map's closed-form inverse; Newton from the centre
+  //  where that is not finite (a degenerate cell); false if it did not converge
   bool invert(const Point2 &x, double &xi, double &eta) const
   {
+    if (closedFormInverse(x, xi, eta)) return true;
     xi = eta = 0.5;
     for (int it = 0; it < 30; ++it) {
       double J[2][2];
@@ -192,6 +194,33 @@ public:
 
 private:
   std::array<Point2, 4> P_;
+
+  static double cross(const Point2 &u, const Point2 &v) { return u.x * v.y - u.y * v.x; }
+
+  /* x - P0 = e = a xi + b eta + c xi eta (a = P1 - P0, b = P3 - P0, c = P0 - P1 + P2 - P3).
+     Crossing with b + c xi removes eta: (a x c) xi^2 + (a x b - e x c) xi - e x b = 0; the root
+     nearest the cell (the quadratic's other root lies beyond an edge's line), the stable form of
+     the two; then eta along b + c xi. False when not finite (a degenerate cell). */
+  bool closedFormInverse(const Point2 &x, double &xi, double &eta) const
+  {
+    const Point2 a = diff(P_[1], P_[0]), b = diff(P_[3], P_[0]), e = diff(x, P_[0]);
+    const Point2 c = {P_[0].x - P_[1].x + P_[2].x - P_[3].x, P_[0].y - P_[1].y + P_[2].y - P_[3].y};
+    const double k2 = cross(a, c), k1 = cross(a, b) - cross(e, c), k0 = -cross(e, b);
+    if (std::fabs(k2) <= 1e-12 * std::fabs(k1))
+      xi = -k0 / k1;  // a parallelogram's edges: linear
+    else {
+      const double disc = k1 * k1 - 4 * k2 * k0;
+      if (!(disc >= 0)) return false;
+      const double q = -0.5 * (k1 + std::copysign(std::sqrt(disc), k1));
+      const double r1 = q / k2, r2 = k0 / q;
+      xi = std::fabs(r2 - 0.5) < std::fabs(r1 - 0.5) ? r2 : r1;
+    }
+    const Point2 d = {b.x + c.x * xi, b.y + c.y * xi};
+    const double dd = d.x * d.x + d.y * d.y;
+    eta = ((e.x - a.x * xi) * d.x + (e.y - a.y * xi) * d.y) / dd;
+    return std::isfinite(xi) && std::isfinite(eta);
+  }
+
   double v_[4], dxi_[4], deta_[4], dxieta_[4];
 
   static Point2 diff(const Point2 &a, const Point2 &b) { return {a.x - b.x, a.y - b.y}; }

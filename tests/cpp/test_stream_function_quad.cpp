@@ -57,6 +57,28 @@ TEST(StreamFunctionQuad, ReproducesAQuadraticOnADistortedCell)
   EXPECT_LT(worstGrad, 1e-11);
 }
 
+TEST(StreamFunctionQuad, InvertsParallelogramsAndStronglyDistortedCells)
+{
+  // the closed-form inverse's two branches: a parallelogram (linear in xi) and a quad whose edges
+  // differ by a factor 3 (quadratic), each over its whole cell, edges included
+  const std::array<std::array<Point2, 4>, 2> cells = {
+      {{{{0.0, 0.0}, {1.0, 0.3}, {1.4, 1.3}, {0.4, 1.0}}}, {{{0.0, 0.0}, {3.0, 0.0}, {2.0, 1.0}, {1.0, 1.0}}}}};
+  for (const auto &P : cells) {
+    const HermiteQuad q(P, {quadraticJet(P[0]), quadraticJet(P[1]), quadraticJet(P[2]), quadraticJet(P[3])});
+    double worst = 0;
+    for (double s = 0.0; s <= 1.0 + 1e-12; s += 0.125)
+      for (double t = 0.0; t <= 1.0 + 1e-12; t += 0.125) {
+        const double x = (1 - s) * (1 - t) * P[0].x + s * (1 - t) * P[1].x + s * t * P[2].x + (1 - s) * t * P[3].x;
+        const double y = (1 - s) * (1 - t) * P[0].y + s * (1 - t) * P[1].y + s * t * P[2].y + (1 - s) * t * P[3].y;
+        double xi, eta;
+        ASSERT_TRUE(q.invert({x, y}, xi, eta));
+        worst = std::fmax(worst, std::fabs(xi - s) + std::fabs(eta - t));
+      }
+    std::printf("  inverse of the bilinear map: max error %.2e in (xi, eta)\n", worst);
+    EXPECT_LT(worst, 1e-13);
+  }
+}
+
 TEST(StreamFunctionQuad, LeastSquaresJetOfAQuadraticIsExact)
 {
   const Point2 x0 = {0.2, -0.1};

@@ -302,7 +302,7 @@ def run_solved(e: Mapping[str, Any], out_dir: Path,
                launch: Launch) -> tuple[dict[str, float], float, dict[str, float | None]]:
     cell = mesh(e)
     parameters = {**solver_parameters(e, cell.side, NON_ORTHOGONAL_CORRECTORS), "U": e["U"],
-                  "np": launch.np, "decomposition": (launch.np, 1, 1), "coupling": "none",
+                  "np": launch.np, "decomposition": (1, launch.np, 1), "coupling": "none",
                   "deck": '"none"', "demStepsPerFluidStep": e["coupling_interval"],
                   "interpolation": e["interpolation"], **particle_physics.coupling_parameters(e)}
     case = prepare_case(["fibreCell", "singleFibre"], out_dir, parameters)

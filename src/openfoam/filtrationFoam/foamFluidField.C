@@ -69,7 +69,12 @@ Foam::foamFluidField::foamFluidField
 void Foam::foamFluidField::update(bool stressDivergence, bool darcyCoefficient, bool flowChanged)
 {
     // collective (processor patches): every rank calls it with the same flag
-    stress_.reset(stressDivergence ? new volVectorField("couplingStress", undisturbedStress()) : nullptr);
+    // the stress divergence depends on U, p, the driver's gradient and the resistances alone: a
+    // frozen flow without feedback or new deposits keeps it (in singleFibre it was 16 % of the run)
+    if (!stressDivergence) stress_.clear();
+    else if (!stress_.valid() || flowChanged || stressInputsChanged_)
+        stress_.reset(new volVectorField("couplingStress", undisturbedStress()));
+    stressInputsChanged_ = false;
     if (darcyCoefficient && darcy_.active())
     {
         darcyR_ = darcy_.R(dimensionedScalar("rho", dimDensity, rho_), nuField())().primitiveField();
@@ -335,6 +340,7 @@ void Foam::foamFluidField::finishMomentumSource()
     // processor patches hold the neighbour cells' sources (collective)
     Ksp_.correctBoundaryConditions();
     F_.correctBoundaryConditions();
+    stressInputsChanged_ = true;
 }
 
 void Foam::foamFluidField::clearDeposit()
@@ -350,6 +356,7 @@ void Foam::foamFluidField::setDeposit(long cell, double value)
 void Foam::foamFluidField::finishDeposit()
 {
     if (deposit_) smoothInto(*deposit_, rawDeposit_);
+    stressInputsChanged_ = true;
 }
 
 double Foam::foamFluidField::deposit(long cell) const
@@ -370,6 +377,7 @@ void Foam::foamFluidField::setDepositDrag(long cell, double value)
 void Foam::foamFluidField::finishDepositDrag()
 {
     if (drag_) smoothInto(*drag_, rawDrag_);
+    stressInputsChanged_ = true;
 }
 
 void Foam::foamFluidField::smoothInto(volScalarField& f, const scalarField& rawValues, bool nonNegative) const

@@ -84,6 +84,7 @@ private:
     autoPtr<volVectorField> gradp_;
     PtrList<volTensorField> hessU_;   // cellQuadratic: per velocity component j, grad grad u_j
     autoPtr<volVectorField> stress_;  // -grad p + nu lap U + g_p e, kinematic [m/s2]
+    bool stressInputsChanged_ = true; // the resistances in stress_ (Darcy, particle) changed since it was built
     label emptyDir_;                  // 2D: the empty direction, -1: 3D
     scalar midPlane_;                 // 2D: the mesh's mid-plane along emptyDir_
     scalarField cellSize_;
