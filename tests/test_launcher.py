@@ -5,6 +5,7 @@ import pytest
 from conftest import run_case, run_launcher
 
 from filtration_tools.cases import CASES
+from filtration_tools.foam import CLEAN_FLOW_CELLS_PER_RANK, mesh_cells
 from filtration_tools.params import UsageError, resolve
 
 # not a parameter value anywhere: non-finite numbers, nothing, a word where a number or a
@@ -152,6 +153,23 @@ def test_hostfile_run_on_local_hosts(tmp_path, check):
                            tmp_path / "no_such_hosts")
     assert missing.returncode == 2 and "no_such_hosts" in missing.stderr, missing.stderr
     assert not (tmp_path / "missing" / "results.json").exists()
+
+
+@pytest.mark.e2e
+@pytest.mark.mpi
+@pytest.mark.parametrize("resolution", [16, 32])
+def test_flow_phase_takes_the_ranks_that_pay(tmp_path, resolution):
+    """--np 2: a coupled scene's particle-free flow phase runs on 2 ranks only from
+    CLEAN_FLOW_CELLS_PER_RANK cells per rank (singleFibre: 1600 cells at resolution 16, more than
+    4000 at 32), its coupled phase on 2 either way; the run's result does not depend on it."""
+    run_case("singleFibre", tmp_path, f"resolution={resolution}", "n_particles=100", np=2)
+    cells = mesh_cells(tmp_path / "case")
+    ranks = 2 if cells >= 2 * CLEAN_FLOW_CELLS_PER_RANK else 1
+    assert ranks == (1 if resolution == 16 else 2), cells
+    clean = (tmp_path / "case" / "log.filtrationFoam").read_text()
+    coupled = (tmp_path / "case" / "log.filtrationFoam.coupled").read_text()
+    assert f"nProcs : {ranks}\n" in clean and "nProcs : 2\n" in coupled
+    print(f"  resolution {resolution}: {cells} cells, flow phase on {ranks} rank(s), coupled phase on 2")
 
 
 @pytest.mark.unit

@@ -6,6 +6,7 @@ launcher writes from the effective parameters, so a user can edit either.
 """
 from __future__ import annotations
 
+import dataclasses
 import os
 import re
 import shutil
@@ -105,6 +106,38 @@ def run_app(case: PathLike, app: str, launch: Launch | None = None, args: Sequen
         message = " ".join(l.strip() for l in fatal.splitlines()[:12] if l.strip())
         raise RunFailed(f"{app} failed (exit {returncode}, log {log_path}): {message}")
     return log_path
+
+
+# a particle-free flow solve pays on more ranks only from about this many cells per rank: fibreCell
+# on 1 and 2 ranks (2026-12-25, `scripts/filtration run fibreCell --np N --set resolution=R`, wall
+# with the decomposition and reconstruction): 1088 cells 1.26 against 1.92 s, 4096 cells 2.28
+# against 2.29 s, 16384 cells 10.35 against 7.03 s
+CLEAN_FLOW_CELLS_PER_RANK = 2000
+
+
+def mesh_cells(case: PathLike) -> int:
+    """The cell count of the case's mesh (the note blockMesh writes in constant/polyMesh/owner)."""
+    owner = Path(case) / "constant" / "polyMesh" / "owner"
+    with open(owner, errors="replace") as f:
+        head = f.read(2000)
+    m = re.search(r"nCells:\s*(\d+)", head)
+    if not m:
+        raise RunFailed(f"{owner}: no nCells in its header note")
+    return int(m.group(1))
+
+
+def run_flow_phase(case: PathLike, launch: Launch, log: str | None = None) -> int:
+    """A particle-free flow phase of a coupled scene (the clean flow before the particles, the
+    settled flow after them; run_solver), on launch.np ranks only where they pay
+    (CLEAN_FLOW_CELLS_PER_RANK), else on 1: the coupled phase decomposes its result either way.
+    Returns the ranks it ran on."""
+    cells = mesh_cells(case)
+    if launch.np > 1 and cells < CLEAN_FLOW_CELLS_PER_RANK * launch.np:
+        print(f"[run] flow phase on 1 rank: {cells} cells, under {CLEAN_FLOW_CELLS_PER_RANK} per rank for "
+              f"{launch.np} (the coupled phase runs on {launch.np})", flush=True)
+        launch = dataclasses.replace(launch, np=1, hostfile="")
+    run_solver(case, launch, log)
+    return launch.np
 
 
 def run_solver(case: PathLike, launch: Launch, log: str | None = None) -> None:

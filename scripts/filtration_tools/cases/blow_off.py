@@ -131,7 +131,7 @@ def run_solved(e: Mapping[str, Any], out: Path, launch: Launch, variables: dict[
     """Phase 1: the clean square cell (fibreCell's mesh and solver at U0); phase 2: the deposits
     coupled to the frozen flow, raised per stage. Returns the force-balance references from the
     fluid velocity sampled at each deposit (the drag at rest, tangential to the fibre)."""
-    from ..foam import latest_time, prepare_case, run_app, run_solver, set_parameters
+    from ..foam import latest_time, prepare_case, run_app, run_flow_phase, run_solver, set_parameters
     from ..meshing.fibre_cell import NON_ORTHOGONAL_CORRECTORS, FibreCell, block_mesh_dict
     from .flow_common import solver_parameters
     a, r_p = 0.5 * e["fibre_diameter"], 0.5 * e["particle_diameter"]
@@ -146,7 +146,7 @@ def run_solved(e: Mapping[str, Any], out: Path, launch: Launch, variables: dict[
     case = prepare_case(["fibreCell", "blowOff"], out, parameters)
     (case / "system" / "blockMeshDict").write_text(block_mesh_dict(cell))
     run_app(case, "blockMesh")
-    run_solver(case, launch)
+    run_flow_phase(case, launch)
     variables.update(box=0.5 * cell.side, by="p", depth=e["fibre_diameter"] / 4, record_every=e["stage_steps"],
                      sample_dump=str(sample), mu=e["mu"], rho_f=e["rho_f"])
     deck = deck_copy(case, "blowOff", variables)

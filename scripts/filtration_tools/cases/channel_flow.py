@@ -9,7 +9,15 @@ from collections.abc import Mapping
 from typing import Any
 
 from .. import references
-from ..foam import prepare_case, read_internal_field, read_pressure_drop, run_app, run_solver, write_internal_field
+from ..foam import (
+    prepare_case,
+    read_internal_field,
+    read_pressure_drop,
+    run_app,
+    run_flow_phase,
+    run_solver,
+    write_internal_field,
+)
 from ..outputs import number
 from ..params import Param, UsageError, positive
 from ..paths import PathLike
@@ -62,7 +70,8 @@ def centreline_velocity(case: PathLike, height: float) -> float:
     return solved_profile(case, height, 0.5 * height)[0]
 
 
-def execute(e: Mapping[str, Any], out_dir: PathLike, launch: Launch) -> dict[str, Any]:
+def execute(e: Mapping[str, Any], out_dir: PathLike, launch: Launch, before_coupling: bool = False) -> dict[str, Any]:
+    """The steady channel; before_coupling: the clean phase of channelParticles (run_flow_phase)."""
     case = prepare_case("channel", out_dir, {
         **solver_parameters(e, e["height"]), "L": e["length"], "H": e["height"],
         "depth": e["length"] / 4, "nx": e["cells_along"], "ny": e["cells"], "wallGrading": e["wall_grading"],
@@ -75,7 +84,7 @@ def execute(e: Mapping[str, Any], out_dir: PathLike, launch: Launch) -> dict[str
         H = e["height"]
         write_internal_field(case, "U", [(6 * e["U"] * c[1] * (H - c[1]) / H**2, 0.0, 0.0)
                                          for c in read_internal_field(case, "C", "0")])
-    run_solver(case, launch)
+    (run_flow_phase if before_coupling else run_solver)(case, launch)
     run_app(case, "postProcess", args=["-func", "writeCellCentres", "-latestTime"], log="writeCellCentres")
     dp_ref, uc_ref = references.poiseuille_slot(e["mu"], e["U"], e["length"], e["height"])
     out = flow_outputs(read_pressure_drop(case), dp_ref)

@@ -27,7 +27,16 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-from ..foam import latest_time, prepare_case, read_parameters, read_pressure_drop, run_app, run_solver, set_parameters
+from ..foam import (
+    latest_time,
+    prepare_case,
+    read_parameters,
+    read_pressure_drop,
+    run_app,
+    run_flow_phase,
+    run_solver,
+    set_parameters,
+)
 from ..meshing.fibre_cell import FibreCell, array_block_mesh_dict
 from ..outputs import number
 from ..params import Param, UsageError, positive
@@ -157,7 +166,7 @@ def execute(e: dict[str, Any], out_dir: PathLike, launch: Launch) -> dict[str, A
     (case / "system" / "blockMeshDict").write_text(
         array_block_mesh_dict(cell, e["n_fibres"], e["upstream_length"], CLEAR_LENGTH * s, max(1, e["depth_cells"])))
     run_app(case, "blockMesh")
-    run_solver(case, launch)                                               # phase 1: the clean array
+    run_flow_phase(case, launch)                                           # phase 1: the clean array
     t0 = end_of_clean_flow(case, e)
     deck = write_deck(case, e)
     full = t0 + e["intervals"] * e["coupling_interval"]
@@ -204,7 +213,7 @@ def with_settled_flow(out: dict[str, Any], case: Path, e: Mapping[str, Any], lau
     set_parameters(case, {"coupling": "none", "startFrom": "latestTime", "deltaT": dt,
                           "endTime": t + dt * e["max_steps"], "steadyTolerance": e["steady_tolerance"],
                           "writeInterval": e["max_steps"]})
-    run_solver(case, launch, log="filtrationFoam.settled")
+    run_flow_phase(case, launch, log="filtrationFoam.settled")
     settled = read_pressure_drop(case)[-1][1]
     return {**out, "settled_pressure_drop_pa": settled,
             "pressure_drop_lag": (out["pressure_drop_pa"] - settled) / settled}

@@ -49,7 +49,7 @@ from typing import Any
 import numpy as np
 
 from .. import references
-from ..foam import prepare_case, read_pressure_drop, run_solver
+from ..foam import prepare_case, read_pressure_drop, run_flow_phase, run_solver
 from ..meshing import fibre_mat as fm
 from ..meshing.box_clip import clip_to_box
 from ..outputs import Output, cost, integer, number
@@ -333,7 +333,7 @@ def execute(e: dict[str, Any], out_dir: PathLike, launch: Launch) -> dict[str, A
 
     t = time.perf_counter()
     coupled_solution(case, 1)     # linear solves to 1 % per pseudo-time step (dp as with full solves, 1e-5)
-    run_solver(case, launch)                                               # phase 1: the clean mat
+    run_flow_phase(case, launch)                                           # phase 1: the clean mat
     clean = read_pressure_drop(case)
     timings["clean_flow"] = time.perf_counter() - t
     t0 = end_of_clean_flow(case, e)

@@ -27,7 +27,7 @@ from pathlib import Path
 from typing import Any
 
 from .. import references
-from ..foam import prepare_case, read_pressure_drop, run_app, run_solver, write_internal_field
+from ..foam import prepare_case, read_pressure_drop, run_app, run_flow_phase, run_solver, write_internal_field
 from ..meshing.fibre_cell import NON_ORTHOGONAL_CORRECTORS, FibreCell, array_block_mesh_dict, flow_cell
 from ..meshing.fibre_distributions import DIAMETER_KINDS, ORIENTATION_KINDS, DiameterDistribution, Orientation
 from ..meshing.medium import FibreMedium, Medium, square_array_medium
@@ -151,7 +151,8 @@ def execute(e: dict[str, Any], out_dir: PathLike, launch: Launch) -> dict[str, A
     else:
         medium, grid, case, extra = voxel_case(e, out_dir, base)
     medium.write_vtk(case / "fibres.vtk")
-    run_solver(case, launch)                                   # the clean flow
+    # the clean flow: the scene itself without particles, the start of the coupled phase with them
+    (run_flow_phase if e["n_particles"] else run_solver)(case, launch)
     rows = read_pressure_drop(case)
     _, dp, us = rows[-1]
     davies, square = layered_references(medium, e)

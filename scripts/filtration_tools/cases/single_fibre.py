@@ -41,6 +41,7 @@ from ..foam import (
     read_patch_field,
     read_pressure_drop,
     run_app,
+    run_flow_phase,
     run_solver,
     set_parameters,
 )
@@ -308,7 +309,7 @@ def run_solved(e: Mapping[str, Any], out_dir: Path,
     case = prepare_case(["fibreCell", "singleFibre"], out_dir, parameters)
     (case / "system" / "blockMeshDict").write_text(block_mesh_dict(cell))
     run_app(case, "blockMesh")
-    run_solver(case, launch)                                         # phase 1: the clean flow
+    run_flow_phase(case, launch)                                     # phase 1: the clean flow
     flow = read_pressure_drop(case)
     points, band_flux = solved_release(case, e)
     h = 0.5 * cell.side
