@@ -12,6 +12,7 @@
 #include "error.h"
 #include "fix_filtration_drag.h"
 #include "fix_property_atom.h"
+#include "force.h"
 #include "modify.h"
 #include "neighbor.h"
 #include "contact_keys.h"
@@ -77,6 +78,9 @@ void FixFiltrationState::init()
     if (std::strcmp(modify->fix[k]->style, "filtration/drag") == 0)
       drag = static_cast<FixFiltrationDrag *>(modify->fix[k]);
   if (drag) drag->setContactSolver(this);
+  // only pair contacts read a ghost's state (walls see the owned atoms): with pair_style none
+  // (a dilute scene without collisions) the ghosts need none, and 2 ranks skip an exchange a step
+  ghostsRead = force->pair != nullptr;
 }
 
 int FixFiltrationState::setmask() { return PRE_INITIAL_INTEGRATE | PRE_FORCE | PRE_FINAL_INTEGRATE; }
@@ -115,7 +119,7 @@ void FixFiltrationState::pre_force(int)
 {
   registered.clear();
   solved_this_step = false;
-  if (neighbor->ago == 0 || !ghostsCurrent) state->do_forward_comm();
+  if (ghostsRead && (neighbor->ago == 0 || !ghostsCurrent)) state->do_forward_comm();
   ghostsCurrent = true;
 }
 
@@ -353,7 +357,7 @@ void FixFiltrationState::pre_final_integrate()
   holdAll();
   // the ghosts' states: on one rank sent only if one changed (periodic images); on several the
   // exchange is collective and another rank's change is not known here, so always
-  if (comm->nprocs > 1 || !ghostsCurrent) state->do_forward_comm();
+  if (ghostsRead && (comm->nprocs > 1 || !ghostsCurrent)) state->do_forward_comm();
   ghostsCurrent = true;
 }
 

@@ -85,6 +85,7 @@ private:
   bigint sweptAtBuild = -1;    // neighbor->lastcall of the last sweep over every atom
   int heldLocal = 0;           // immobilised local atoms (the holds skip the loop at 0)
   bool ghostsCurrent = false;  // ghost states sent since the last change
+  bool ghostsRead = true;      // a pair style reads the ghosts' states (init)
   void countHeld();
   void holdAll();
 

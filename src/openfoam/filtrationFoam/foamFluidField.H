@@ -119,8 +119,8 @@ private:
     // faces as f + 1 (owner side) or -(f + 1) (neighbour side), in one array. The walk reads two
     // contiguous arrays instead of the cell's face list, C_f, S_f, |S_f| and the owner per face
     // (32 B a face and 4 B a cell face: 124 B a hex cell).
-    mutable List<FixedList<scalar, 4>> facePlanes_;
-    mutable labelList cellFacesStart_, cellFacesSigned_;
+    mutable List<FixedList<scalar, 4>> cellPlanes_;   // per cell face (cellFacesStart_): outward plane n, n.x_f
+    mutable labelList cellFacesStart_, cellFaces_;
     void packWalkPlanes() const;
 
     //- cellGradient's velocity at pt in cell (the wall-layer and cellQuadratic parts included)

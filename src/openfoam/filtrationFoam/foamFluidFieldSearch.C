@@ -104,15 +104,11 @@ long Foam::foamFluidField::walkAcross(Filtration::Vec3& x, long hint) const
 
 void Foam::foamFluidField::packWalkPlanes() const
 {
+    // each cell's face planes, outward from it, one after the other: the walk's inside test reads
+    // one contiguous block per cell (not each face's plane wherever the face is numbered)
     const vectorField& Cf = mesh_.faceCentres();
     const vectorField& Sf = mesh_.faceAreas();
     const labelUList& own = mesh_.faceOwner();
-    facePlanes_.setSize(mesh_.nFaces());
-    forAll(facePlanes_, f)
-    {
-        const vector n(Sf[f]/mag(Sf[f]));
-        facePlanes_[f] = FixedList<scalar, 4>({n.x(), n.y(), n.z(), n & Cf[f]});
-    }
     const cellList& cells = mesh_.cells();
     cellFacesStart_.setSize(mesh_.nCells() + 1);
     label k = 0;
@@ -122,11 +118,17 @@ void Foam::foamFluidField::packWalkPlanes() const
         k += cells[c].size();
     }
     cellFacesStart_[mesh_.nCells()] = k;
-    cellFacesSigned_.setSize(k);
+    cellFaces_.setSize(k);
+    cellPlanes_.setSize(k);
     forAll(cells, c)
     {
         label j = cellFacesStart_[c];
-        for (const label f : cells[c]) cellFacesSigned_[j++] = own[f] == c ? f + 1 : -(f + 1);
+        for (const label f : cells[c])
+        {
+            const vector n((own[f] == c ? 1 : -1)*Sf[f]/mag(Sf[f]));
+            cellFaces_[j] = f;
+            cellPlanes_[j++] = FixedList<scalar, 4>({n.x(), n.y(), n.z(), n & Cf[f]});
+        }
     }
 }
 
@@ -141,25 +143,23 @@ long Foam::foamFluidField::walkFrom(point& pt, label c, bool acrossCyclics) cons
     const labelUList& own = mesh_.faceOwner();
     const labelUList& nei = mesh_.faceNeighbour();
     const label* start = cellFacesStart_.cdata();
-    const label* signedFaces = cellFacesSigned_.cdata();
-    const FixedList<scalar, 4>* planes = facePlanes_.cdata();
+    const FixedList<scalar, 4>* planes = cellPlanes_.cdata();
     for (int step = 0; c >= 0 && step < maxWalk_; ++step)
     {
-        label exit = -1;
+        label exitAt = -1;
         scalar furthest = 0;                         // beyond no face: inside the cell
         for (label k = start[c]; k < start[c + 1]; ++k)
         {
-            const label s = signedFaces[k], f = (s > 0 ? s : -s) - 1;
-            const scalar* P = planes[f].cdata();
-            const scalar out = P[0]*pt.x() + P[1]*pt.y() + P[2]*pt.z() - P[3];
-            const scalar beyond = s > 0 ? out : -out;
+            const scalar* P = planes[k].cdata();
+            const scalar beyond = P[0]*pt.x() + P[1]*pt.y() + P[2]*pt.z() - P[3];
             if (beyond > furthest)
             {
                 furthest = beyond;
-                exit = f;
+                exitAt = k;
             }
         }
-        if (exit < 0) return c;
+        if (exitAt < 0) return c;
+        const label exit = cellFaces_[exitAt];
         if (mesh_.isInternalFace(exit))
         {
             c = own[exit] == c ? nei[exit] : own[exit];
