@@ -15,7 +15,8 @@ fastest of its repeats, and each ratio is taken within this run):
   steady     fibreCell's clean solve, wall time at resolution 32 and 64      target 64: < 20 s
   quasi      the Brinkman cloud of channelParticles at quasi_steady 1e-4 over every interval's:
              the flow solve's wall time (flow_time_s), the fluid time (fluid_time_s: the time
-             loop less coupling and DEM, each step's bookkeeping included), and its pressure
+             loop less coupling, DEM and the DEM state's writes, each step's bookkeeping and the
+             field writes included), and its pressure
              drop's relative change (q 1e-6, 1e-5 and 1e-3 beside it, untargeted)
                                                                    target <= 0.25, 0.25, 1 %
 Prints a table and writes DIR/ratios.json.
@@ -125,7 +126,7 @@ def main() -> None:
             f"{ratio:.2f}x", "<= 0.25x" if target else "-", ratio <= 0.25 if target else None,
             f"scripts/filtration run channelParticles --set quasi_steady={q:g} (Brinkman cloud)")
         fluid = quasi[1]["fluid_time_s"] / every[1]["fluid_time_s"]
-        row(f"quasi_steady {q:g}: fluid time (time loop less coupling and DEM)", f"{fluid:.2f}x",
+        row(f"quasi_steady {q:g}: fluid time (time loop less coupling, DEM, DEM writes)", f"{fluid:.2f}x",
             "<= 0.25x" if target else "-", fluid <= 0.25 if target else None,
             f"scripts/filtration run channelParticles --set quasi_steady={q:g} (Brinkman cloud)")
         row(f"quasi_steady {q:g}: pressure drop against every interval", f"{change:.1e}",

@@ -179,7 +179,8 @@ def coupling_times(log: str) -> dict[str, float]:
     """The coupling hook's timing lines of a coupled solver log (text): coupling (exchange and
     feedback, the deposit field's rebuilds included), DEM and the deposit field [s], ns per particle
     per coupling, the solver's last ExecutionTime (the coupled run) [s], the flow solve's wall time
-    [s], the time loop's wall time and of it the fluid's (less coupling and DEM) [s], and the
+    [s], the time loop's wall time, the DEM state's writes in it (restart and particle dumps) and of
+    it the fluid's (less coupling, DEM and those writes) [s], and the
     coupling's bytes and messages to other ranks per interval (the largest rank's); {} without them."""
     m = re.search(r"coupling time: exchange\+feedback (\S+) s, DEM (\S+) s, (\S+) ns per particle per coupling"
                   r"(?:, deposit field (\S+) s)?", log)
@@ -188,6 +189,8 @@ def coupling_times(log: str) -> dict[str, float]:
     elapsed = re.findall(r"^ExecutionTime = (\S+) s", log, re.M)
     flow = re.search(r"^flow solve time: (\S+) s in (\d+) solved steps", log, re.M)
     loop = re.search(r"^time loop: (\S+) s", log, re.M)
+    writes = re.search(r"^writes: fields \S+ s, DEM state (\S+) s", log, re.M)
+    dem_writes = float(writes.group(1)) if writes else 0.0
     volume = re.search(r"coupling exchange: (\S+) bytes, (\S+) messages per rank per interval \(largest rank\), "
                        r"(\d+) exchanges", log)
     return {"coupling_time_s": float(m.group(1)), "dem_time_s": float(m.group(2)),
@@ -195,8 +198,9 @@ def coupling_times(log: str) -> dict[str, float]:
             "deposit_time_s": float(m.group(4)) if m.group(4) else 0.0,
             "coupled_run_time_s": float(elapsed[-1]) if elapsed else float("nan"),
             **({"flow_time_s": float(flow.group(1))} if flow else {}),
-            **({"time_loop_s": float(loop.group(1)),
-                "fluid_time_s": float(loop.group(1)) - float(m.group(1)) - float(m.group(2))} if loop else {}),
+            **({"time_loop_s": float(loop.group(1)), "dem_write_time_s": dem_writes,
+                "fluid_time_s": float(loop.group(1)) - float(m.group(1)) - float(m.group(2)) - dem_writes}
+               if loop else {}),
             **({"coupling_bytes_per_interval": float(volume.group(1)),
                 "coupling_messages_per_interval": float(volume.group(2)),
                 "coupling_exchanges_per_interval": int(volume.group(3))} if volume else {})}

@@ -69,8 +69,11 @@ COUPLED_TIMING_OUTPUTS = [
          "saves", TIMING_LINE),
     cost("time_loop_s", "s", "wall time of the coupled solver's time loop, its set-up excluded (master rank)",
          TIMING_LINE),
-    cost("fluid_time_s", "s", "time_loop_s less coupling_time_s and dem_time_s: the flow solve and each step's "
-         "bookkeeping (pressure drop, writes), what quasi_steady saves of the run", TIMING_LINE),
+    cost("dem_write_time_s", "s", "of time_loop_s, the DEM state's writes at the written times (LIGGGHTS "
+         "write_restart and the particle dumps; master rank); 0 where the log does not give it", TIMING_LINE),
+    cost("fluid_time_s", "s", "time_loop_s less coupling_time_s, dem_time_s and dem_write_time_s: the flow solve "
+         "and each step's bookkeeping (pressure drop, field writes), what quasi_steady saves of the run",
+         TIMING_LINE),
     cost("coupled_run_time_s", "s", "the coupled solver's last ExecutionTime (CPU time of the master rank); "
          "null without one", TIMING_LINE),
 ]

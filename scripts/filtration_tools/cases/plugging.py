@@ -238,8 +238,8 @@ def coupled_log_outputs(case: Path) -> dict[str, Any]:
     plan = [l.strip() for l in "".join(logs).splitlines()
             if l.strip().startswith(("coupling plan", "auxiliary", "momentum", "deposit field"))]
     parts = [t for t in map(coupling_times, logs) if t]
-    keys = ("coupling_time_s", "dem_time_s", "deposit_time_s", "flow_time_s", "time_loop_s", "fluid_time_s",
-            "coupled_run_time_s")
+    keys = ("coupling_time_s", "dem_time_s", "deposit_time_s", "flow_time_s", "time_loop_s", "dem_write_time_s",
+            "fluid_time_s", "coupled_run_time_s")
     summed = {k: sum(t[k] for t in parts) for k in keys if parts and all(k in t for t in parts)}
     return {"coupling_plan": plan, **summed}
 

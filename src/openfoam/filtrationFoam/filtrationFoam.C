@@ -61,9 +61,11 @@ int main(int argc, char *argv[])
     Info<< "\nStarting time loop\n" << endl;
 
     scalar dpOld = 0, UsOld = 0;
+    bool flowMeasured = false;   // dp and U_s evaluated once
     // wall time of the flow solve itself (the PIMPLE loop), apart
     // from the coupling and the time loop's bookkeeping: what quasi-steady flow saves
     double flowSeconds = 0;
+    double fieldWriteSeconds = 0, demWriteSeconds = 0;   // the written times: fields, the DEM's state
     label flowSolves = 0;
     // wall time of the time loop (the set-up before it excluded): less the coupling's and the
     // DEM's, the fluid's share of the run, flow solve and each step's bookkeeping (writes, dp)
@@ -107,13 +109,17 @@ int main(int argc, char *argv[])
         flowSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - solveStart).count();
         flowSolves += solveFlow;
 
-        // steady when neither the pressure drop nor the superficial velocity changes any more
-        const scalar dpNew = dp.update(p, U, driver, rho);
-        const scalar UsNew = driver.superficialVelocity(U);
+        // steady when neither the pressure drop nor the superficial velocity changes any more; a
+        // step that did not solve the flow (frozen, or quasi-steady) left U, p and the driver as
+        // they were: the last values stand, unevaluated and without reductions over the ranks
+        const bool evaluate = solveFlow || !flowMeasured;
+        const scalar dpNew = evaluate ? dp.update(p, U, driver, rho) : dp.repeat();
+        const scalar UsNew = dp.superficialVelocity();
+        flowMeasured = true;
         Info<< "pressureDrop = " << dpNew << " Pa, superficial velocity = " << UsNew << " m/s" << endl;
 
         coupling.afterFluidStep(solveFlow, mag(dpNew - dpOld)/max(mag(dpNew), VSMALL));
-        driver.endStep(U, p, phi);
+        if (evaluate) driver.endStep(U, p, phi);
         if (accelerate)
         {
             scalar gradP = driver.gradP();
@@ -133,6 +139,7 @@ int main(int argc, char *argv[])
          && (!accelerate || acceleration.residual() <= steadyTolerance);
         dpOld = dpNew;
         UsOld = UsNew;
+        const auto writeStart = std::chrono::steady_clock::now();
         if (steady)
         {
             Info<< "Steady: pressure drop changed by less than " << steadyTolerance << " (relative)" << nl;
@@ -147,14 +154,19 @@ int main(int argc, char *argv[])
             runTime.write();
         }
         driver.write();
+        const auto demWriteStart = std::chrono::steady_clock::now();
         coupling.write(runTime);
+        const auto writeEnd = std::chrono::steady_clock::now();
+        fieldWriteSeconds += std::chrono::duration<double>(demWriteStart - writeStart).count();
+        demWriteSeconds += std::chrono::duration<double>(writeEnd - demWriteStart).count();
 
         runTime.printExecutionTime(Info);
     }
 
     Info<< "flow solve time: " << flowSeconds << " s in " << flowSolves << " solved steps" << nl
         << "time loop: " << std::chrono::duration<double>(std::chrono::steady_clock::now() - loopStart).count()
-        << " s" << nl;
+        << " s" << nl
+        << "writes: fields " << fieldWriteSeconds << " s, DEM state " << demWriteSeconds << " s" << nl;
     Info<< "End\n" << endl;
 
     return 0;

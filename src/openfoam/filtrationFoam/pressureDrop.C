@@ -8,7 +8,8 @@ Foam::pressureDrop::pressureDrop(const fvMesh& mesh, const dictionary& dict)
     mesh_(mesh),
     inlet_(-1),
     outlet_(-1),
-    value_(0)
+    value_(0),
+    superficialVelocity_(0)
 {
     const bool hasIn = dict.found("inlet"), hasOut = dict.found("outlet");
     if (hasIn != hasOut)
@@ -56,10 +57,15 @@ Foam::scalar Foam::pressureDrop::update
     scalar dpKinematic = driver.gradP()*driver.length();
     if (inlet_ >= 0) dpKinematic += patchAverage(p, inlet_) - patchAverage(p, outlet_);
     value_ = rho.value()*dpKinematic;
-    const scalar Us = driver.superficialVelocity(U);
+    superficialVelocity_ = driver.superficialVelocity(U);
+    return repeat();
+}
+
+Foam::scalar Foam::pressureDrop::repeat()
+{
     if (file_.valid())
     {
-        file_() << mesh_.time().timeName() << tab << value_ << tab << Us << endl;
+        file_() << mesh_.time().timeName() << tab << value_ << tab << superficialVelocity_ << endl;
     }
     return value_;
 }

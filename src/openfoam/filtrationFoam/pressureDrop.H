@@ -36,6 +36,7 @@ class pressureDrop
     label outlet_;
     autoPtr<OFstream> file_;
     scalar value_;
+    scalar superficialVelocity_;
 
     scalar patchAverage(const volScalarField& p, label patchi) const;
 
@@ -46,7 +47,13 @@ public:
     scalar update(const volScalarField& p, const volVectorField& U, const flowDriver& driver,
                   const dimensionedScalar& rho);
 
+    //- The flow did not change since the last update (not solved): write its line again at this
+    //  time, nothing evaluated (no reductions over the ranks); returns dp [Pa]
+    scalar repeat();
+
     scalar value() const { return value_; }
+    //- superficial velocity at the last update [m/s]
+    scalar superficialVelocity() const { return superficialVelocity_; }
 };
 
 }
