@@ -58,7 +58,8 @@ MUTATIONS = [
              ["tests/test_drag.py", "tests/test_drag_regimes.py", "tests/test_coupled.py",
               "tests/test_single_fibre.py", "tests/test_channel_fibre.py"]),
     Mutation("ghost states communicated after the forces", "src/liggghts/fix_filtration_state.cpp",
-             "if (neighbor->ago == 0 || !ghostsCurrent) state->do_forward_comm();\n  ghostsCurrent = true;\n}",
+             "if (ghostsRead && (neighbor->ago == 0 || !ghostsCurrent)) state->do_forward_comm();\n"
+             "  ghostsCurrent = true;\n}",
              "ghostsCurrent = true;\n}",
              ["tests/test_fibre_array.py", "tests/test_contact_model.py", "tests/test_agglomeration.py",
               "tests/test_filter_medium.py"]),
