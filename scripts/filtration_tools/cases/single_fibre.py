@@ -148,13 +148,15 @@ def derive(v: Mapping[str, Any]) -> dict[str, Any]:
     return e
 
 
-def release_offsets(e: Mapping[str, Any], flux_cdf: Callable[[float], float]) -> list[float]:
-    """Offsets y - y_f of the released particles, sorted, by flux (flux_cdf: fraction -> y)."""
+def release_offsets(e: Mapping[str, Any], flux_cdf: Callable[[np.ndarray], np.ndarray]) -> list[float]:
+    """Offsets y - y_f of the released particles, sorted, by flux (flux_cdf: fractions -> y, an
+    array at once)."""
+    import numpy as np
     n = e["n_particles"]
     if e["release"] == "stratified":
-        return [flux_cdf((k + 0.5) / n) for k in range(n)]
+        return [float(y) for y in flux_cdf((np.arange(n) + 0.5) / n)]
     rng = random.Random(e["seed"])
-    return sorted(flux_cdf(rng.random()) for _ in range(n))
+    return sorted(float(y) for y in flux_cdf(np.array([rng.random() for _ in range(n)])))
 
 
 def kuwabara_release(e: Mapping[str, Any]) -> tuple[list[tuple[float, float]], float]:
@@ -165,8 +167,9 @@ def kuwabara_release(e: Mapping[str, Any]) -> tuple[list[tuple[float, float]], f
     return points, 2 * w * e["U"]
 
 
-def natural_cubic_spline(x: np.ndarray, f: np.ndarray) -> Callable[[float], float]:
-    """The C2 cubic through (x_k, f_k) with f'' = 0 at both ends (numpy arrays, x increasing)."""
+def natural_cubic_spline(x: np.ndarray, f: np.ndarray) -> Callable[[np.ndarray], np.ndarray]:
+    """The C2 cubic through (x_k, f_k) with f'' = 0 at both ends (numpy arrays, x increasing),
+    evaluated at a number or an array of them."""
     import numpy as np
     n, h = len(x), np.diff(x)
     A, b = np.zeros((n, n)), np.zeros(n)
@@ -176,7 +179,7 @@ def natural_cubic_spline(x: np.ndarray, f: np.ndarray) -> Callable[[float], floa
         b[i] = 6 * ((f[i + 1] - f[i]) / h[i] - (f[i] - f[i - 1]) / h[i - 1])
     M = np.linalg.solve(A, b)
 
-    def value(t: float) -> float:
+    def value(t: np.ndarray) -> np.ndarray:
         k = np.clip(np.searchsorted(x, t) - 1, 0, n - 2)
         hk, u = h[k], (t - x[k]) / h[k]
         return (1 - u) * f[k] + u * f[k + 1] + hk * hk / 6 * (((1 - u) ** 3 - (1 - u)) * M[k] + (u**3 - u) * M[k + 1])
@@ -201,11 +204,12 @@ def solved_release(case: PathLike, e: Mapping[str, Any]) -> tuple[list[tuple[flo
     spline = natural_cubic_spline(y, psi)
     lo, hi = float(spline(-w)), float(spline(w))
 
-    def cdf_inverse(q: float) -> float:     # psi increases with y (the face flux is one-signed)
-        target, a, b = lo + q * (hi - lo), -w, w
-        for _ in range(60):
+    def cdf_inverse(q: np.ndarray) -> np.ndarray:   # psi increases with y (the face flux is one-signed)
+        target, a, b = lo + q * (hi - lo), np.full(len(q), -w), np.full(len(q), w)
+        for _ in range(60):                             # bisection, all particles at once
             mid = 0.5 * (a + b)
-            a, b = (mid, b) if spline(mid) < target else (a, mid)
+            below = spline(mid) < target
+            a, b = np.where(below, mid, a), np.where(below, b, mid)
         return 0.5 * (a + b)
 
     x0 = -0.5 * s * (1 - 1e-6)
