@@ -126,18 +126,16 @@ def mesh_cells(case: PathLike) -> int:
     return int(m.group(1))
 
 
-def run_flow_phase(case: PathLike, launch: Launch, log: str | None = None) -> int:
+def run_flow_phase(case: PathLike, launch: Launch, log: str | None = None) -> None:
     """A particle-free flow phase of a coupled scene (the clean flow before the particles, the
     settled flow after them; run_solver), on launch.np ranks only where they pay
-    (CLEAN_FLOW_CELLS_PER_RANK), else on 1: the coupled phase decomposes its result either way.
-    Returns the ranks it ran on."""
+    (CLEAN_FLOW_CELLS_PER_RANK), else on 1: the coupled phase decomposes its result either way."""
     cells = mesh_cells(case)
     if launch.np > 1 and cells < CLEAN_FLOW_CELLS_PER_RANK * launch.np:
         print(f"[run] flow phase on 1 rank: {cells} cells, under {CLEAN_FLOW_CELLS_PER_RANK} per rank for "
               f"{launch.np} (the coupled phase runs on {launch.np})", flush=True)
         launch = dataclasses.replace(launch, np=1, hostfile="")
     run_solver(case, launch, log)
-    return launch.np
 
 
 def run_solver(case: PathLike, launch: Launch, log: str | None = None) -> None:

@@ -102,7 +102,7 @@ def derive(v: Mapping[str, Any]) -> dict[str, Any]:
 
 
 def execute(e: Mapping[str, Any], out_dir: PathLike, launch: Launch) -> dict[str, Any]:
-    channel_out = channel_flow.execute(e, out_dir, launch, True)            # phase 1: steady clean flow
+    channel_out = channel_flow.execute(e, out_dir, launch, before_coupling=True)  # phase 1: steady clean flow
     case = Path(out_dir) / "case"
     clean_time = latest_time(case)
     r_p = 0.5 * e["particle_diameter"]

@@ -114,12 +114,12 @@ private:
     //  moving pt to its image
     long walkFrom(point& pt, label c, bool acrossCyclics) const;
 
-    // The walk's face planes, packed at the first walk: per face the owner's outward unit
-    // normal and offset (n, n . C_f), so a point's distance beyond it is n . x - d; per cell its
-    // faces as f + 1 (owner side) or -(f + 1) (neighbour side), in one array. The walk reads two
-    // contiguous arrays instead of the cell's face list, C_f, S_f, |S_f| and the owner per face
-    // (32 B a face and 4 B a cell face: 124 B a hex cell).
-    mutable List<FixedList<scalar, 4>> cellPlanes_;   // per cell face (cellFacesStart_): outward plane n, n.x_f
+    // The walk's face planes, packed at the first walk: per cell, one after the other
+    // (cellFacesStart_), each face's unit normal outward from the cell and offset (n, n . C_f),
+    // so a point's distance beyond it is n . x - d, and the face's index. The inside test reads
+    // one contiguous block per cell instead of the cell's face list, C_f, S_f, |S_f| and the
+    // owner per face (36 B a cell face: 220 B a hex cell).
+    mutable List<FixedList<scalar, 4>> cellPlanes_;
     mutable labelList cellFacesStart_, cellFaces_;
     void packWalkPlanes() const;
 
