@@ -22,6 +22,8 @@ import numpy as np
 import pytest
 from conftest import assert_same_results, rerun_with_allrun, run_case, run_launcher
 
+from filtration_tools.cases import fibre_array
+
 # capture on touch: the plugging machinery (deposit field, resistance, restarts) at full plugging;
 # the paper's fibre model in oil catches far less (README, fibreArray)
 PLUGGING = ("size_ratio=4", "n_particles=300", "outside_particles=2", "fibre_model=capture")
@@ -157,35 +159,59 @@ def test_fibre_model_in_oil_same_on_two_ranks(tmp_path, check):
     check_hard_case(two, check, "fibre model, 2 ranks")
 
 
-def loading_curve(res):
-    """(captured particles per unit depth [1/m], dp rise over the clean array [Pa]) against time,
-    on the pressure-drop series' times."""
-    depth = res["parameters"]["depth"]
-    t_dp, dp = np.array(res["pressure_drop_series"]).T
-    t_c, n_c = np.array([r[:2] for r in res["captured_series"]]).T
-    return np.interp(t_dp, t_c, n_c) / depth, dp - res["clean_pressure_drop_pa"]
+@pytest.mark.unit
+def test_rise_at_loading_is_read_where_the_loading_first_reaches_the_probe(check):
+    """with_loading on made-up series: 3 d_p deep, captured 0, 30, 60 at t 0, 1, 2 (loading 0, 10,
+    20), rises 0, 100, 400 Pa at t 0.5, 1.5, 2.5 (loading 5, 15, 20 there): probe 15 is read at
+    t 1.5, probe 12.5 three quarters of the way from t 0.5 to 1.5 (75 Pa); a probe above the end's
+    loading gives null."""
+    out = {"captured": 60, "clean_pressure_drop_pa": 50.0,
+           "captured_series": [[0.0, 0, 0.0], [1.0, 30, 0.0], [2.0, 60, 0.0]],
+           "pressure_drop_series": [[0.5, 50.0], [1.5, 150.0], [2.5, 450.0]]}
+    e = {"particle_diameter": 1.0, "depth": 3.0, "probe_loading": 15.0}
+    got = fibre_array.with_loading(out, e)
+    check("final loading (60 captured over 3 d_p)", 20.0, got["final_loading"], 1e-12)
+    check("rise at loading 15 [Pa]", 100.0, got["rise_at_loading_pa"], 1e-12)
+    check("rise at loading 12.5, between the series' points [Pa]", 75.0,
+          fibre_array.with_loading(out, {**e, "probe_loading": 12.5})["rise_at_loading_pa"], 1e-12)
+    assert fibre_array.with_loading(out, {**e, "probe_loading": 21.0})["rise_at_loading_pa"] is None
+
+
+# the depth study (README, fibreArray 3D): capture on touch, the 2D scene's cloud concentration
+# (200 particles in 6 d_p of depth), the rise read at loading 20 (captured per d_p of depth;
+# the 8 d_p slab ends at 25-28), flow settings at which a 16 d_p cloud takes about 5 min
+DEPTH_STUDY = ("fibre_model=capture", "quasi_steady=1e-3", "flow_iterations=3", "probe_loading=20")
+DEPTH_SEEDS = 16
+
+
+def rise_over_seeds(tmp_path, depth, mesh_3d=True):
+    """The sweep of DEPTH_SEEDS clouds at one depth on 2 ranks: mean_interval of rise_at_loading_pa."""
+    out = tmp_path / f"d{depth}{'' if mesh_3d else '-2d'}"
+    args = ["sweep", "fibreArray", "--vary", "seed=" + ",".join(str(k) for k in range(1, DEPTH_SEEDS + 1)),
+            "--np", "2", "--out", out]
+    for s in (*DEPTH_STUDY, f"depth_diameters={depth}", f"n_particles={round(200 * depth / 6)}",
+              f"depth_cells={-1 if mesh_3d else 0}"):
+        args += ["--set", s]
+    res = run_launcher(*args, timeout=4 * 3600)
+    assert res.returncode == 0, res.stdout + res.stderr
+    (group,) = json.loads((out / "sweep.json").read_text())["statistics"]
+    st = group["outputs"]["rise_at_loading_pa"]
+    assert st["n"] == DEPTH_SEEDS, f"{DEPTH_SEEDS - st['n']} clouds ended below the probe's loading"
+    return st
 
 
 @pytest.mark.e2e
 @pytest.mark.long
-def test_3d_loading_curve_does_not_depend_on_the_depth(tmp_path, check):
+def test_3d_rise_at_equal_loading_does_not_depend_on_the_depth(tmp_path, check):
     """3D slabs (depth_cells -1: cells as deep as those at the fibre, periodic in z, no smearing)
-    8 and 16 d_p deep, capture on touch, the same cloud concentration (n_particles in proportion to
-    the depth): the pressure-drop rise at the same captured particles per unit depth (80 % of the
-    smaller final loading) within 5 % (issue 13). The 2D mesh (6 d_p, smeared) printed beside it.
-    About 40 min. Fails today: at 80 % of the smaller loading the rise is 1123 Pa (4 d_p deep), 523 Pa
-    (8) and 910 Pa (16), +74 % between 8 and 16: not monotonic in the depth, so one cloud's plugging
-    history (where agglomerates bridge the gaps) dominates; the 5 % needs an average over seeds."""
-    runs = {}
-    for depth, n in ((8, 267), (16, 533)):
-        runs[depth] = run_case("fibreArray", tmp_path / f"d{depth}", "fibre_model=capture", "depth_cells=-1",
-                               f"depth_diameters={depth}", f"n_particles={n}", timeout=4 * 3600)
-    flat = run_case("fibreArray", tmp_path / "2d", "fibre_model=capture")
-    curves = {k: loading_curve(r) for k, r in runs.items()}
-    target = 0.8 * min(c[0][-1] for c in curves.values())
-    rise = {k: float(np.interp(target, *c)) for k, c in curves.items()}
-    check("3D: dp rise at equal loading, 16 d_p deep against 8 [Pa]", rise[8], rise[16], 0.05, rel=True)
-    rise_2d = float(np.interp(target, *loading_curve(flat)))
-    d_p = flat["parameters"]["particle_diameter"]
-    print(f"  loading {target * d_p:.3g} captured per d_p of depth: dp rise 3D {rise[8]:.4g} / {rise[16]:.4g} Pa, "
-          f"2D (smeared over 6 d_p) {rise_2d:.4g} Pa")
+    8 and 16 d_p deep at the same cloud concentration: the mean over 16 clouds of the pressure-drop
+    rise at the same loading (20 captured per d_p of depth) within 5 % (issue 13), with the 95 %
+    interval of each mean printed (one cloud's plugging history, where agglomerates bridge the
+    gaps, scatters by 15-35 %). The 2D mesh (6 d_p, smeared) printed beside it. About 60 min."""
+    rise = {depth: rise_over_seeds(tmp_path, depth) for depth in (8, 16)}
+    flat = rise_over_seeds(tmp_path, 6, mesh_3d=False)
+    for label, st in (("3D 8 d_p", rise[8]), ("3D 16 d_p", rise[16]), ("2D 6 d_p (smeared)", flat)):
+        print(f"  {label}: rise at loading 20 {st['mean']:.4g} +- {st['ci_half_width']:.2g} Pa (95 %, "
+              f"{st['n']} clouds, std {st['std']:.3g})")
+    check("3D: mean dp rise at loading 20, 16 d_p deep against 8 [Pa]", rise[8]["mean"], rise[16]["mean"], 0.05,
+          rel=True)

@@ -12,6 +12,7 @@ from conftest import run_launcher
 from filtration_tools.statistics import (
     mean_interval,
     normal_quantile,
+    over_realisations,
     student_t_quantile,
     student_t_two_sided,
     weighted_fraction_interval,
@@ -81,6 +82,20 @@ def test_mass_efficiency_interval_covers(check, p, n):
 
 SMALL_RANDOM = ["arrangement=random", "alpha=0.1", "width=9e-5", "thickness=9e-5", "cells_per_diameter=4",
                 "clear_length=0.5"]
+
+
+@pytest.mark.unit
+def test_an_output_null_in_some_realisations_is_averaged_over_the_others(check):
+    """Three seeds, an output null in the first (a loading the run did not reach): its statistics
+    over the two that have it, (10 + 14) / 2 = 12 with n 2; a failed run is left out."""
+    rows = [{"vary": {"seed": "1"}, "status": "ok", "rise": None, "dp": 1.0},
+            {"vary": {"seed": "2"}, "status": "ok", "rise": 10.0, "dp": 2.0},
+            {"vary": {"seed": "3"}, "status": "ok", "rise": 14.0, "dp": 3.0},
+            {"vary": {"seed": "4"}, "status": "failed", "rise": 99.0, "dp": 99.0}]
+    (group,) = over_realisations(rows, ["seed"])
+    check("mean over the realisations that have it", 12.0, group["outputs"]["rise"]["mean"], 1e-12)
+    check("realisations that have it", 2, group["outputs"]["rise"]["n"], 0)
+    check("an output every run has: its mean over the 3 that succeeded", 2.0, group["outputs"]["dp"]["mean"], 1e-12)
 
 
 @pytest.mark.e2e

@@ -137,8 +137,9 @@ def over_realisations(rows: Sequence[dict], vary_keys: Sequence[str]) -> list[di
             groups.setdefault(tuple(row["vary"][k] for k in others), []).append(row)
     out = []
     for label, members in groups.items():
-        names = [k for k, v in members[0].items()
-                 if isinstance(v, (int, float)) and not isinstance(v, bool) and k not in ("np",)]
+        # over all members: an output that is null in some runs (not reached) is averaged over the others
+        names = list(dict.fromkeys(k for m in members for k, v in m.items()
+                                   if isinstance(v, (int, float)) and not isinstance(v, bool) and k not in ("np",)))
         stats = {}
         for name in names:
             values = [m[name] for m in members if isinstance(m.get(name), (int, float)) and math.isfinite(m[name])]

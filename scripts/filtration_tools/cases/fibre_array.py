@@ -27,6 +27,8 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from ..foam import (
     latest_time,
     prepare_case,
@@ -85,6 +87,8 @@ PARAMETERS = [
     positive("max_transits", 4.0, "1", "longest run, in domain transit times at U"),
     Param("frames", 10, "1", "VTK frames (particles and fields) per domain transit time", lo=1),
     Param("seed", 1, "1", "cloud positions", lo=0),
+    positive("probe_loading", 20.0, "1", "loading (captured particles per particle diameter of the slab's depth) "
+             "at which rise_at_loading_pa is read"),
     Param("outside_particles", 0, "1", "extra particles placed inside the fibres, outside the fluid mesh "
           "(a check: they are removed and counted as removed_outside)", lo=0),
     Param("stop_time", 0.0, "s", "stop the coupled phase after this time, writing its state (0: run to the "
@@ -173,7 +177,7 @@ def execute(e: dict[str, Any], out_dir: PathLike, launch: Launch) -> dict[str, A
     end = min(full, t0 + e["stop_time"]) if e["stop_time"] else full
     start_coupled_phase(case, e, deck, t0, end, coupledStart=t0, coupledEnd=full)
     run_solver(case, launch, log="filtrationFoam.coupled")                 # phase 2: the cloud
-    return with_settled_flow(outputs(case, e, t0, stopped=end < full), case, e, launch)
+    return with_settled_flow(with_loading(outputs(case, e, t0, stopped=end < full), e), case, e, launch)
 
 
 def resume(e: Mapping[str, Any], out_dir: Path, launch: Launch) -> dict[str, Any]:
@@ -189,7 +193,39 @@ def resume(e: Mapping[str, Any], out_dir: Path, launch: Launch) -> dict[str, Any
         raise UsageError(f"resume: {case} has no written coupled state (liggghts/{latest}.restart)")
     set_parameters(case, {"endTime": float(read_parameters(case)["coupledEnd"])})
     run_solver(case, launch, log=f"filtrationFoam.coupled.{latest}")
-    return with_settled_flow(outputs(case, e, t0, stopped=False), case, e, launch)
+    return with_settled_flow(with_loading(outputs(case, e, t0, stopped=False), e), case, e, launch)
+
+
+# the loading L = N d_p / depth (captured particles per particle diameter of depth) makes slabs of
+# any depth, 2D (smeared) or 3D, comparable at the same cloud concentration
+LOADING_OUTPUTS = [
+    number("final_loading", "1", "captured particles per particle diameter of the slab's depth at the end"),
+    number("rise_at_loading_pa", "Pa", "pressure-drop rise over the clean array when the loading first reaches "
+           "probe_loading (linear between the pressure-drop series' points); null where the run ends below it",
+           "the loading reached probe_loading"),
+]
+
+
+def with_loading(out: dict[str, Any], e: Mapping[str, Any]) -> dict[str, Any]:
+    """The loading outputs from the captured and pressure-drop series (the captured count taken
+    linearly between the DEM series' times)."""
+    per_depth = e["particle_diameter"] / e["depth"]
+    t_c = [r[0] for r in out["captured_series"]]
+    loading = [float(np.interp(t, t_c, [r[1] * per_depth for r in out["captured_series"]])) if t_c else 0.0
+               for t, _ in out["pressure_drop_series"]]
+    rise = [p - out["clean_pressure_drop_pa"] for _, p in out["pressure_drop_series"]]
+    return {**out, "final_loading": out["captured"] * per_depth,
+            "rise_at_loading_pa": first_crossing(loading, rise, e["probe_loading"])}
+
+
+def first_crossing(x: list[float], y: list[float], level: float) -> float | None:
+    """y where x first reaches level, linear between the points; None where it never does."""
+    for k, xk in enumerate(x):
+        if xk >= level:
+            if k == 0 or xk == x[k - 1]:
+                return y[k]
+            return y[k - 1] + (y[k] - y[k - 1]) * (level - x[k - 1]) / (xk - x[k - 1])
+    return None
 
 
 FINISHED = "the coupled phase ran to its end (not stopped at stop_time)"
@@ -220,4 +256,4 @@ def with_settled_flow(out: dict[str, Any], case: Path, e: Mapping[str, Any], lau
 
 
 CASE = Case("fibreArray", "a particle cloud plugging a row of fibres at a fixed flow rate (coupled, depot feedback)",
-            PARAMETERS, derive, execute, outputs=[*PLUGGING_OUTPUTS, *SETTLED_OUTPUTS])
+            PARAMETERS, derive, execute, outputs=[*PLUGGING_OUTPUTS, *LOADING_OUTPUTS, *SETTLED_OUTPUTS])
