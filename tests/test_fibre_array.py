@@ -178,8 +178,9 @@ def test_rise_at_loading_is_read_where_the_loading_first_reaches_the_probe(check
 
 
 # the depth study (README, fibreArray 3D): capture on touch, the 2D scene's cloud concentration
-# (200 particles in 6 d_p of depth), the rise read at loading 20 (captured per d_p of depth;
-# the 8 d_p slab ends at 25-28), flow settings at which a 16 d_p cloud takes about 5 min
+# (200 particles in 6 d_p of depth), the rise read at loading 20 (captured per d_p of depth; the
+# clouds end at 20.6-28.8), flow settings at which a 16 d_p cloud takes about 3 min (the series'
+# lag behind the deposits -0.2 % to -0.7 % on average)
 DEPTH_STUDY = ("fibre_model=capture", "quasi_steady=1e-3", "flow_iterations=3", "probe_loading=20")
 DEPTH_SEEDS = 16
 
@@ -207,7 +208,9 @@ def test_3d_rise_at_equal_loading_does_not_depend_on_the_depth(tmp_path, check):
     8 and 16 d_p deep at the same cloud concentration: the mean over 16 clouds of the pressure-drop
     rise at the same loading (20 captured per d_p of depth) within 5 % (issue 13), with the 95 %
     interval of each mean printed (one cloud's plugging history, where agglomerates bridge the
-    gaps, scatters by 15-35 %). The 2D mesh (6 d_p, smeared) printed beside it. About 60 min."""
+    gaps, scatters by 16-24 % here). The 2D mesh (6 d_p, smeared) printed beside it. About 40 min.
+    Fails today: 1050 +- 92 Pa (16 d_p) against 1148 +- 145 Pa (8 d_p), -8.5 % with a 95 % interval
+    of +-15 % on the difference (2D: 990 +- 122 Pa); resolving 5 % needs about 130 clouds a depth."""
     rise = {depth: rise_over_seeds(tmp_path, depth) for depth in (8, 16)}
     flat = rise_over_seeds(tmp_path, 6, mesh_3d=False)
     for label, st in (("3D 8 d_p", rise[8]), ("3D 16 d_p", rise[16]), ("2D 6 d_p (smeared)", flat)):
