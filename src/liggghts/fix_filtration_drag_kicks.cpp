@@ -181,12 +181,22 @@ template <bool Initial, FixFiltrationDrag::BalanceStep Step> void FixFiltrationD
   const double b[3] = {buoyancyPerD3[0], buoyancyPerD3[1], buoyancyPerD3[2]};
   const double dtfrot = rotationFactor(dt);
   double max_wd2 = 0.0;
+  // what depends on the particle's mass and size alone, kept from the last particle while they
+  // repeat (a cloud of one size computes one expm1 per half kick, not one per particle)
+  double m_of = -1.0, d_of = -1.0, d3 = 0.0, inv_beta = 0.0, relaxed = 0.0;
+  bool relaxed_fully = false;
   for (int i = 0; i < nlocal; ++i) {
-    const double m = rmass[i], d = 2.0 * radius[i], d3 = d * d * d;
-    const double beta = beta_per_d * d, inv_beta = 1.0 / beta, hb = h * beta;
-    // 1 - e of the half kick: 1 to the last bit beyond h/tau 40 (relaxStep)
-    const bool relaxed_fully = hb > 40.0 * m;
-    const double relaxed = relaxed_fully ? 1.0 : -std::expm1(-hb / m);
+    const double m = rmass[i], d = 2.0 * radius[i];
+    if (m != m_of || d != d_of) {
+      m_of = m;
+      d_of = d;
+      d3 = d * d * d;
+      const double beta = beta_per_d * d, hb = h * beta;
+      inv_beta = 1.0 / beta;
+      // 1 - e of the half kick: 1 to the last bit beyond h/tau 40 (relaxStep)
+      relaxed_fully = hb > 40.0 * m;
+      relaxed = relaxed_fully ? 1.0 : -std::expm1(-hb / m);
+    }
     double w2 = 0.0;
     for (int k = 0; k < 3; ++k) {
       const int ik = 3 * i + k;
