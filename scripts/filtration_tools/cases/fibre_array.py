@@ -211,8 +211,9 @@ def with_loading(out: dict[str, Any], e: Mapping[str, Any]) -> dict[str, Any]:
     linearly between the DEM series' times)."""
     per_depth = e["particle_diameter"] / e["depth"]
     t_c = [r[0] for r in out["captured_series"]]
-    loading = [float(np.interp(t, t_c, [r[1] * per_depth for r in out["captured_series"]])) if t_c else 0.0
-               for t, _ in out["pressure_drop_series"]]
+    n_c = [r[1] for r in out["captured_series"]]
+    t_dp = [t for t, _ in out["pressure_drop_series"]]
+    loading = list(np.interp(t_dp, t_c, n_c) * per_depth) if t_c else [0.0] * len(t_dp)
     rise = [p - out["clean_pressure_drop_pa"] for _, p in out["pressure_drop_series"]]
     return {**out, "final_loading": out["captured"] * per_depth,
             "rise_at_loading_pa": first_crossing(loading, rise, e["probe_loading"])}
