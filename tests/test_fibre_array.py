@@ -179,10 +179,10 @@ def test_rise_at_loading_is_read_where_the_loading_first_reaches_the_probe(check
 
 # the depth study (README, fibreArray 3D): capture on touch, the 2D scene's cloud concentration
 # (200 particles in 6 d_p of depth), the rise read at loading 20 (captured per d_p of depth; the
-# clouds end at 20.6-28.8), flow settings at which a 16 d_p cloud takes about 3 min (the series'
-# lag behind the deposits -0.2 % to -0.7 % on average)
+# clouds end at 20.6-30.2), flow settings at which a 16 d_p cloud takes about 3 min (the series'
+# lag behind the deposits -0.2 % to -0.8 % on average)
 DEPTH_STUDY = ("fibre_model=capture", "quasi_steady=1e-3", "flow_iterations=3", "probe_loading=20")
-DEPTH_SEEDS = 16
+DEPTH_SEEDS = 32
 
 
 def rise_over_seeds(tmp_path, depth, mesh_3d=True):
@@ -205,12 +205,15 @@ def rise_over_seeds(tmp_path, depth, mesh_3d=True):
 @pytest.mark.long
 def test_3d_rise_at_equal_loading_does_not_depend_on_the_depth(tmp_path, check):
     """3D slabs (depth_cells -1: cells as deep as those at the fibre, periodic in z, no smearing)
-    8 and 16 d_p deep at the same cloud concentration: the mean over 16 clouds of the pressure-drop
+    8 and 16 d_p deep at the same cloud concentration: the mean over 32 clouds of the pressure-drop
     rise at the same loading (20 captured per d_p of depth) within 5 % (issue 13), with the 95 %
     interval of each mean printed (one cloud's plugging history, where agglomerates bridge the
-    gaps, scatters by 16-24 % here). The 2D mesh (6 d_p, smeared) printed beside it. About 40 min.
-    Fails today: 1050 +- 92 Pa (16 d_p) against 1148 +- 145 Pa (8 d_p), -8.5 % with a 95 % interval
-    of +-15 % on the difference (2D: 990 +- 122 Pa); resolving 5 % needs about 130 clouds a depth."""
+    gaps, scatters by 14-21 % here). The 2D mesh (6 d_p, smeared) printed beside it. About 75 min.
+    Measured: 1061 +- 52 Pa (16 d_p) against 1110 +- 84 Pa (8 d_p), -4.5 %, but with a 95 % interval
+    of +-8.6 % on the difference: the means meet 5 %, the statistics do not resolve it (about 95
+    clouds a depth would); 2D 1045 +- 105 Pa. With 16 clouds it was -8.5 % +- 15 %. One cloud's history
+    is chaotic in round-off: another build draws other histories, and the means move within their
+    intervals."""
     rise = {depth: rise_over_seeds(tmp_path, depth) for depth in (8, 16)}
     flat = rise_over_seeds(tmp_path, 6, mesh_3d=False)
     for label, st in (("3D 8 d_p", rise[8]), ("3D 16 d_p", rise[16]), ("2D 6 d_p (smeared)", flat)):
