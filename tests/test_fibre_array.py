@@ -22,7 +22,9 @@ import numpy as np
 import pytest
 from conftest import assert_same_results, rerun_with_allrun, run_case, run_launcher
 
-from filtration_tools.cases import fibre_array
+from filtration_tools.cases import fibre_array, plugging
+from filtration_tools.params import UsageError
+from filtration_tools.statistics import mean_interval
 
 # capture on touch: the plugging machinery (deposit field, resistance, restarts) at full plugging;
 # the paper's fibre model in oil catches far less (README, fibreArray)
@@ -177,47 +179,78 @@ def test_rise_at_loading_is_read_where_the_loading_first_reaches_the_probe(check
     assert fibre_array.with_loading(out, {**e, "probe_loading": 21.0})["rise_at_loading_pa"] is None
 
 
+@pytest.mark.unit
+def test_a_tiled_cloud_is_the_shallower_clouds_stacked(check):
+    """cloud_tiles 2 in a slab 16 d_p deep: tile k is the cloud of seed + k in 8 d_p (shifted by
+    8 k d_p in z) but for the points that overlapped the other tile across a face and were drawn
+    again (expected about 1.6: rho^2 A pi d^4 / 4 pairs closer than d across each of the 2 faces,
+    rho the tiles' number density, A the face area; Poisson, so 8 is far out); no two particles
+    overlap (periodic in y and z); 3 tiles of 400 particles refused."""
+    d, h, x0, x1 = 1.0, 10.0, 0.0, 30.0
+    e = {"particle_diameter": d, "depth": 16.0, "n_particles": 400, "seed": 5}
+    got = plugging.tiled_cloud(e, x0, x1, h, 2)
+    tiles = [[(x, y, z + 8.0 * k) for x, y, z in plugging.cloud({**e, "depth": 8.0, "n_particles": 200,
+                                                                    "seed": 5 + k}, x0, x1, h)]
+             for k in (0, 1)]
+    kept = len(set(got) & set(tiles[0] + tiles[1]))
+    check("points of the tiled cloud that are the tiles' own (of 400; redrawn: the rest)", 400, kept, 8)
+    p = np.array(got)
+    dy = np.abs(p[:, None, 1] - p[None, :, 1]) % (2 * h)
+    dz = np.abs(p[:, None, 2] - p[None, :, 2]) % 16.0
+    dist = np.sqrt((p[:, None, 0] - p[None, :, 0]) ** 2 + np.minimum(dy, 2 * h - dy) ** 2 +
+                   np.minimum(dz, 16.0 - dz) ** 2) + np.eye(len(p)) * 1e9
+    check("closest centre distance over d_p (>= 1)", 1.0, min(1.0, dist.min() / d), 0.0)
+    with pytest.raises(UsageError, match="cloud_tiles 3"):
+        plugging.tiled_cloud({**e, "n_particles": 400}, x0, x1, h, 3)
+
+
 # the depth study (README, fibreArray 3D): capture on touch, the 2D scene's cloud concentration
-# (200 particles in 6 d_p of depth), the rise read at loading 20 (captured per d_p of depth; the
-# clouds end at 20.6-30.2), flow settings at which a 16 d_p cloud takes about 3 min (the series'
-# lag behind the deposits -0.2 % to -0.8 % on average)
+# (200 particles in 6 d_p of depth: 267 in 8 d_p), the rise read at loading 20 (captured per d_p of
+# depth), flow settings at which an 8 d_p cloud takes about 30 s (the series' lag behind the
+# deposits -0.2 % to -0.8 % on average); 3D cells one d_p deep (depth_cells = depth_diameters)
 DEPTH_STUDY = ("fibre_model=capture", "quasi_steady=1e-3", "flow_iterations=3", "probe_loading=20")
-DEPTH_SEEDS = 32
+DEPTH_PAIRS = 32
+SHALLOW_PARTICLES = 267
 
 
-def rise_over_seeds(tmp_path, depth, mesh_3d=True):
-    """The sweep of DEPTH_SEEDS clouds at one depth on 2 ranks: mean_interval of rise_at_loading_pa."""
-    out = tmp_path / f"d{depth}{'' if mesh_3d else '-2d'}"
-    args = ["sweep", "fibreArray", "--vary", "seed=" + ",".join(str(k) for k in range(1, DEPTH_SEEDS + 1)),
-            "--np", "2", "--out", out]
-    for s in (*DEPTH_STUDY, f"depth_diameters={depth}", f"n_particles={round(200 * depth / 6)}",
-              f"depth_cells={-1 if mesh_3d else 0}"):
+def rise_by_seed(tmp_path, depth, seeds, *sets):
+    """{seed: rise_at_loading_pa} of a sweep over `seeds` at one depth (2 runs at a time)."""
+    out = tmp_path / f"d{depth}"
+    args = ["sweep", "fibreArray", "--vary", "seed=" + ",".join(str(k) for k in seeds), "--np", "2", "--out", out]
+    for s in (*DEPTH_STUDY, f"depth_diameters={depth}", *sets):
         args += ["--set", s]
     res = run_launcher(*args, timeout=4 * 3600)
     assert res.returncode == 0, res.stdout + res.stderr
-    (group,) = json.loads((out / "sweep.json").read_text())["statistics"]
-    st = group["outputs"]["rise_at_loading_pa"]
-    assert st["n"] == DEPTH_SEEDS, f"{DEPTH_SEEDS - st['n']} clouds ended below the probe's loading"
-    return st
+    runs = json.loads((out / "sweep.json").read_text())["runs"]
+    rise = {int(r["vary"]["seed"]): r["rise_at_loading_pa"] for r in runs}
+    missing = [k for k, v in rise.items() if v is None]
+    assert not missing, f"clouds of seeds {missing} ended below the probe's loading"
+    return rise
 
 
 @pytest.mark.e2e
 @pytest.mark.long
 def test_3d_rise_at_equal_loading_does_not_depend_on_the_depth(tmp_path, check):
-    """3D slabs (depth_cells -1: cells as deep as those at the fibre, periodic in z, no smearing)
-    8 and 16 d_p deep at the same cloud concentration: the mean over 32 clouds of the pressure-drop
-    rise at the same loading (20 captured per d_p of depth) within 5 % (issue 13), with the 95 %
-    interval of each mean printed (one cloud's plugging history, where agglomerates bridge the
-    gaps, scatters by 14-21 % here). The 2D mesh (6 d_p, smeared) printed beside it. About 75 min.
-    Measured: 1061 +- 52 Pa (16 d_p) against 1110 +- 84 Pa (8 d_p), -4.5 %, but with a 95 % interval
-    of +-8.6 % on the difference: the means meet 5 %, the statistics do not resolve it (about 95
-    clouds a depth would); 2D 1045 +- 105 Pa. With 16 clouds it was -8.5 % +- 15 %. One cloud's history
-    is chaotic in round-off: another build draws other histories, and the means move within their
-    intervals."""
-    rise = {depth: rise_over_seeds(tmp_path, depth) for depth in (8, 16)}
-    flat = rise_over_seeds(tmp_path, 6, mesh_3d=False)
-    for label, st in (("3D 8 d_p", rise[8]), ("3D 16 d_p", rise[16]), ("2D 6 d_p (smeared)", flat)):
+    """3D slabs (periodic in z, no smearing over the depth) 8 and 16 d_p deep at the same cloud
+    concentration, compared in pairs: the 16 d_p cloud of pair k is the 8 d_p clouds of seeds 2k-1
+    and 2k stacked (cloud_tiles 2), so the difference of its rise at loading 20 from their mean
+    leaves out what the clouds themselves scatter by as far as their histories stay alike. The
+    mean paired difference over 32 pairs within 5 % of the 8 d_p mean (issue 13), and its 95 %
+    interval narrower than that 5 %, so that the comparison resolves it. The 2D mesh (6 d_p,
+    smeared) printed beside it. About an hour."""
+    shallow = rise_by_seed(tmp_path, 8, range(1, 2 * DEPTH_PAIRS + 1), f"n_particles={SHALLOW_PARTICLES}",
+                           "depth_cells=8")
+    deep = rise_by_seed(tmp_path, 16, range(1, 2 * DEPTH_PAIRS, 2), f"n_particles={2 * SHALLOW_PARTICLES}",
+                        "cloud_tiles=2", "depth_cells=16")
+    flat = rise_by_seed(tmp_path, 6, range(1, DEPTH_PAIRS + 1), "n_particles=200", "depth_cells=0")
+    paired = mean_interval([deep[k] - 0.5 * (shallow[k] + shallow[k + 1]) for k in deep])
+    for label, values in (("3D 8 d_p", shallow.values()), ("3D 16 d_p", deep.values()),
+                          ("2D 6 d_p (smeared)", flat.values()), ("16 d_p less its two 8 d_p tiles' mean", None)):
+        st = paired if values is None else mean_interval(list(values))
         print(f"  {label}: rise at loading 20 {st['mean']:.4g} +- {st['ci_half_width']:.2g} Pa (95 %, "
               f"{st['n']} clouds, std {st['std']:.3g})")
-    check("3D: mean dp rise at loading 20, 16 d_p deep against 8 [Pa]", rise[8]["mean"], rise[16]["mean"], 0.05,
+    m8 = mean_interval(list(shallow.values()))["mean"]
+    check("3D: mean dp rise at loading 20, 16 d_p deep against 8 (paired) [Pa]", m8, m8 + paired["mean"], 0.05,
           rel=True)
+    check("3D: 95 % half-width of the paired difference over the 8 d_p mean (< 5 %)", 0.0,
+          paired["ci_half_width"] / m8, 0.05)

@@ -50,11 +50,11 @@ from .flow_common import ACCELERATION, FLUID, solver_parameters
 from .plugging import (
     DEPOSIT,
     PLUGGING_OUTPUTS,
-    cloud,
     darcy_parameters,
     end_of_clean_flow,
     outputs,
     start_coupled_phase,
+    tiled_cloud,
     write_plugging_deck,
 )
 
@@ -87,6 +87,9 @@ PARAMETERS = [
     positive("max_transits", 4.0, "1", "longest run, in domain transit times at U"),
     Param("frames", 10, "1", "VTK frames (particles and fields) per domain transit time", lo=1),
     Param("seed", 1, "1", "cloud positions", lo=0),
+    Param("cloud_tiles", 1, "1", "the cloud as this many clouds stacked along z, tile k that of seed + k in a "
+          "slab depth/cloud_tiles deep (n_particles/cloud_tiles each): a deep slab made of shallower runs' "
+          "clouds, for comparing depths in pairs", lo=1),
     positive("probe_loading", 20.0, "1", "loading (captured particles per particle diameter of the slab's depth) "
              "at which rise_at_loading_pa is read"),
     Param("outside_particles", 0, "1", "extra particles placed inside the fibres, outside the fluid mesh "
@@ -148,7 +151,7 @@ def write_deck(case: Path, e: dict[str, Any]) -> Path:
     atoms = case / "particles.lmp"
     margin = e["particle_diameter"]
     inside_fibres = [((k % e["n_fibres"]) * s, 0.0, 0.5 * e["depth"]) for k in range(e["outside_particles"])]
-    e["positions"] = cloud(e, x_in + margin, -h - CLEAR_LENGTH * s, h) + inside_fibres
+    e["positions"] = tiled_cloud(e, x_in + margin, -h - CLEAR_LENGTH * s, h, e["cloud_tiles"]) + inside_fibres
     atoms.write_text("".join(f"create_atoms 1 single {x!r} {y!r} {z!r} units box\n" for x, y, z in e["positions"]))
     variables = {"injected": len(e["positions"]), "xlo": x_in, "xhi": x_in + e["domain_length"], "ylo": -h, "yhi": h,
                  "depth": e["depth"], "r_p": 0.5 * e["particle_diameter"], "skin": 0.5 * e["particle_diameter"],

@@ -66,6 +66,36 @@ def cloud(e: Mapping[str, Any], x0: float, x1: float, h: float,
     return points if diameters else sorted(points)
 
 
+def tiled_cloud(e: Mapping[str, Any], x0: float, x1: float, h: float, tiles: int) -> list[tuple[float, float, float]]:
+    """`tiles` clouds stacked along z, tile k the cloud() of seed + k in a slab depth/tiles deep
+    (n_particles/tiles each), so that a deep slab's cloud is made of the clouds of shallower runs
+    (a paired comparison of depths). A point overlapping one of another tile across a tile face
+    (they were placed periodic in their own tile) is drawn again in its tile; returned sorted."""
+    depth, n = e["depth"], e["n_particles"]
+    if n % tiles:
+        raise UsageError(f"cloud_tiles {tiles}: n_particles {n} is not a multiple of it")
+    thick = depth / tiles
+    points: list[tuple[float, float, float]] = []
+    for k in range(tiles):
+        tile = cloud({**e, "depth": thick, "n_particles": n // tiles, "seed": e["seed"] + k}, x0, x1, h)
+        points += [(x, y, z + k * thick) for x, y, z in tile]
+    if tiles == 1:
+        return points
+    d = e["particle_diameter"]
+    rng = random.Random(20011 + e["seed"])
+    def clash(j: int) -> bool:
+        return any(periodic_distance(points[j], q, 2 * h, depth) < d for i, q in enumerate(points) if i != j)
+    for j in range(len(points)):
+        k = int(points[j][2] // thick)
+        for _ in range(200):
+            if not clash(j):
+                break
+            points[j] = (rng.uniform(x0, x1), rng.uniform(-h, h), rng.uniform(k * thick, (k + 1) * thick))
+        else:
+            raise UsageError(f"cloud_tiles {tiles}: particle {j} finds no place; raise cloud_length")
+    return sorted(points)
+
+
 def periodic_distance(p: Sequence[float], q: Sequence[float], wy: float, wz: float) -> float:
     dy = abs(p[1] - q[1]) % wy
     dz = abs(p[2] - q[2]) % wz
