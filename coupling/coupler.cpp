@@ -259,7 +259,18 @@ void Coupler::advance()
   // an injection gives it their type
   long n = dem_.nLocal(), total = 0;
   MPI_Allreduce(&n, &total, 1, MPI_LONG, MPI_SUM, comm_);
+  // with a law without Re the DEM may sum the sources in its last half kick (feedback)
+  fold_.done = false;
+  if (settings_.foldSources && !dragDependsOnRe(settings_.law)) {
+    fold_.rank = rank_;
+    fold_.betaPerD = 3.0 * M_PI * settings_.mu * dragCorrection(settings_.law, 0.0);
+    fold_.perInterval = 1.0 / (settings_.demStepsPerInterval * dem_.timestep());
+    const size_t size = 4 * static_cast<size_t>(fluid_.nCells());
+    if (fold_.cells.size() != size) fold_.cells.assign(size, 0.0);  // else zeroed as feedback took them
+    dem_.foldSources(&fold_);
+  }
   if (total > 0 || dem_.pendingInsertions() > 0) dem_.run(settings_.demStepsPerInterval);
+  dem_.foldSources(nullptr);  // a fold is asked for one run
 }
 
 void Coupler::feedback()
@@ -278,14 +289,13 @@ void Coupler::feedback()
   constexpr int chunk = 256;
   ParticleDrag own[chunk];
   int owned = 0;
-  const int n = dem_.nLocal();
-  for (int i = 0; i < n; ++i) {
+  auto take = [&](int i) {
     // the sample travels with the particle: LIGGGHTS may have moved it to another rank since
     int owner;
     long cell;
     dem_.sampleOwner(i, owner, cell);
     const Vec3 J = dem_.takeFluidImpulse(i);
-    if (owner < 0) continue;  // inserted during the interval: next time
+    if (owner < 0) return;  // inserted during the interval: next time
     const Vec3 u = dem_.fluidVelocity(i), v = dem_.velocity(i);
     const double d = 2.0 * dem_.radius(i);
     double Re = 0.0;  // phi(Re) only where the law needs Re
@@ -321,6 +331,24 @@ void Coupler::feedback()
         for (int rk : ranksHolding({y[0] - r, y[1] - r, y[2] - r}, {y[0] + r, y[1] + r, y[2] + r}))
           spheres[rk].push_back({{y[0], y[1], y[2]}, r, dem_.tag(i)});
     }
+  };
+  sourcesFolded_ = fold_.done;
+  if (fold_.done) {
+    // the DEM summed the sources of the particles sampled here (core/folded_sources.h): the
+    // cells' sums, zeroed for the next interval, and a pass over the particles it left
+    double *cells = fold_.cells.data();
+    for (long c = 0; c < static_cast<long>(fold_.cells.size() / 4); ++c) {
+      double *a = cells + 4 * c;
+      if (a[0] == 0.0 && a[1] == 0.0 && a[2] == 0.0 && a[3] == 0.0) continue;
+      const double rhoV = rho * fluid_.cellVolume(c);
+      if (settings_.momentumFeedback) fluid_.addMomentumSource(c, a[0] / rhoV, {a[1] / rhoV, a[2] / rhoV, a[3] / rhoV});
+      a[0] = a[1] = a[2] = a[3] = 0.0;
+    }
+    for (int k = 0; k < 3; ++k) lastFluidForce_[k] -= fold_.drag[k];
+    for (int i : fold_.rest) take(i);
+    fold_.done = false;
+  } else {
+    for (int i = 0; i < dem_.nLocal(); ++i) take(i);
   }
   if (owned > 0) fluid_.addParticleSources(own, owned, rho);
   if (settings_.momentumFeedback) {  // the same on every rank

@@ -21,7 +21,9 @@
                   actually received over the interval, sent to the cell where the particle was sampled (the phases exchange
                   exactly opposite momentum), split implicit/explicit with the law's coefficient
                   (immobilised particles are left out when a deposit field carries their
-                  resistance as Darcy drag);
+                  resistance as Darcy drag); with a law without Re the DEM sums the sources of
+                  the particles sampled on their own rank per cell in its last half kick
+                  (core/folded_sources.h), and only the others take a pass here;
                   deposit field from the immobilised particles, computed by every rank whose
                   part the particle overlaps.
 */
@@ -36,6 +38,7 @@
 #include "core/deposit_load.h"
 #include "core/drag_laws.h"
 #include "core/fluid_field.h"
+#include "core/folded_sources.h"
 #include "core/pressure_force.h"
 #include "core/particle_set.h"
 
@@ -54,6 +57,7 @@ struct CouplingSettings
   PressureForce pressureForce = PressureForce::undisturbedStress;
   DepositLoad depositLoad = DepositLoad::stokes;  // the fluid's load on deposits (core/deposit_load.h)
   bool releaseAtFluidVelocity = false;            // new particles start with the fluid velocity sampled for them
+  bool foldSources = true;  // a law without Re: the DEM sums the sources in its last half kick (folded_sources.h)
   // a frozen creeping flow raised step by step (Stokes flow is linear in its driving): every
   // rampEvery intervals the drag fix's fluid velocity is scaled by rampGrowth more (fix_modify
   // drag scale S) and the deck variable flow_scale set to S; 0: off
@@ -81,6 +85,8 @@ public:
   const Vec3 &lastFluidForce() const { return lastFluidForce_; }
   //- the last feedback rebuilt the deposit field (the deposits changed)
   bool depositChanged() const { return depositChanged_; }
+  //- the last feedback took this rank's sources as the DEM summed them (core/folded_sources.h)
+  bool sourcesFolded() const { return sourcesFolded_; }
 
 private:
   ParticleSet &dem_;
@@ -96,7 +102,10 @@ private:
   double flowScale_ = 1.0;
   Vec3 lastFluidForce_ = {0, 0, 0};
   bool depositChanged_ = false;
+  bool sourcesFolded_ = false;
   double depositSeconds_ = 0.0;
+  //- the sources the DEM summed in the interval's last half kick (core/folded_sources.h)
+  FoldedSources fold_;
   // the sphere-cell overlaps of the deposits present at the last rebuild, by (x, y, z, r): held
   // deposits do not move, so a rebuild computes only the new ones (else O(n^2) over a plugging run);
   // with the deposit's tag and the rank that owns it, to send it its load (depositLoad darcy)

@@ -11,6 +11,7 @@
 #include "domain.h"
 #include "error.h"
 #include "fix.h"
+#include "fix_filtration_drag.h"
 #include "fix_property_atom.h"
 #include "modify.h"
 #include "particle_state.h"
@@ -174,9 +175,27 @@ void DemHost::setFlowScale(double s)
   setting(line);
 }
 
+std::vector<LAMMPS_NS::FixFiltrationDrag *> DemHost::dragFixes() const
+{
+  std::vector<LAMMPS_NS::FixFiltrationDrag *> drags;
+  LAMMPS_NS::Modify *modify = lmp_->modify;
+  for (int f = 0; f < modify->nfix; ++f)
+    if (std::string(modify->fix[f]->style) == "filtration/drag")
+      drags.push_back(static_cast<LAMMPS_NS::FixFiltrationDrag *>(modify->fix[f]));
+  return drags;
+}
+
+bool DemHost::foldSources(FoldedSources *target)
+{
+  // one drag fix folds; with several (particle groups of their own) the coupler takes them all
+  fold_ = dragFixes().size() == 1 ? target : nullptr;
+  return fold_ != nullptr;
+}
+
 void DemHost::run(long steps)
 {
   if (!lmp_->update->first_update) setUpFirstRun();
+  if (fold_) dragFixes()[0]->foldSources(fold_);  // for this run alone (not the set-up's run 0)
   execute("run " + std::to_string(steps) + (setUp_ ? " pre no" : " pre yes") + " post no");
   setUp_ = true;
 }

@@ -17,6 +17,7 @@
 namespace LAMMPS_NS {
 class LAMMPS;
 class FixPropertyAtom;
+class FixFiltrationDrag;
 }  // namespace LAMMPS_NS
 
 namespace Filtration {
@@ -51,6 +52,9 @@ public:
   long remove(const std::vector<long> &tags) override;
   //- fix_modify drag scale s, and the deck variable flow_scale (for the deck's own use)
   void setFlowScale(double s) override;
+  //- fix filtration/drag folds the sources into its Stokes kernel's last half kick (asked for
+  //  each run; the set-up's own run 0 before the first does not take it)
+  bool foldSources(FoldedSources *target) override;
   //- Particles not immobilised, on all ranks, and those fix filtration/inject has still to create (collective)
   long countMoving();
   long countAll();  // particles on all ranks
@@ -62,7 +66,9 @@ public:
 
 private:
   LAMMPS_NS::LAMMPS *lmp_;
-  bool setUp_ = false;  // the last run's set-up still holds
+  bool setUp_ = false;             // the last run's set-up still holds
+  FoldedSources *fold_ = nullptr;  // the coupler's fold request for the next run
+  std::vector<LAMMPS_NS::FixFiltrationDrag *> dragFixes() const;
   void execute(const std::string &line);
   //- Before the first run: LIGGGHTS' first set-up resets the property/atom values, so it is run
   //  alone (run 0) with the coupling's samples kept across it

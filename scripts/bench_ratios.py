@@ -8,7 +8,8 @@ fastest of its repeats, and each ratio is taken within this run):
              packaged LIGGGHTS moving the same particles (liggghts_input/in.channelNative), 1 and 2
              ranks                                                          target <= 1.5
   coupling   ns per particle per coupling and share of the coupled run there target <= 100 ns, 10 %
-             (both also at 1e6 particles, 1 rank)
+             (both also at 1e6 particles, 1 rank); the same run with the sources summed by the
+             coupler's own pass (fold_sources off) over the default, untargeted
   MPI        the same coupled run, 1 rank over 2, and the issue's case: 1e5 particles on a
              1e5-cell channel (250 x 400, warm-started clean solve), 1 rank over 2  target >= 1.7
              singleFibre and fibreArray (capture, d_p/d_c 4), 2 ranks over 1 target <= 1.1
@@ -73,6 +74,17 @@ def main() -> None:
                 "scripts/filtration test -m bench -s -k coupling_cost")
             row("coupling share of the coupled run (1e5, 5 steps)", f"{share:.1%}", "<= 10 %", share <= 0.10,
                 "scripts/filtration test -m bench -s -k coupling_cost")
+    # the sources folded into the DEM's last half kick (docs/coupling.md) against the coupler's own
+    # pass, alternating: the run time is the honest gain (the summing is DEM time when folded)
+    channel = [f"n_particles={N}", f"particle_diameter={D}", f"dem_steps={STEPS}", f"intervals={INTERVALS}"]
+    folds = [{f: run_scene("channelParticles", out / f"fold-{f}-{k}", channel + [f"fold_sources={f}"])
+              for f in ("off", "on")} for k in range(args.repeats)]
+    best = {f: min(p[f]["coupled_run_time_s"] for p in folds) for f in ("off", "on")}
+    shares = {f: min(p[f]["coupling_time_s"] / p[f]["coupled_run_time_s"] for p in folds) for f in ("off", "on")}
+    row("sources folded: coupled run, fold_sources off / on (1e5, 1 rank)", f"{best['off'] / best['on']:.2f}x",
+        "", None, "scripts/filtration run channelParticles --set fold_sources=off|on " + " ".join(
+            f"--set {s}" for s in channel))
+    row("  its coupling share, off -> on", f"{shares['off']:.1%} -> {shares['on']:.1%}", "", None, "the same")
     # the issue's second size: 1e6 particles (2 um: the same 2 % solid in the release band), 1 rank
     coupled, native, ns, share, _ = dem_against_native(out / "million", 10 * N, D / 2, STEPS, INTERVALS, 1,
                                                        args.repeats)

@@ -59,6 +59,25 @@ def test_two_ranks_move_the_same_particles_as_one(tmp_path, check):
 
 
 @pytest.mark.e2e
+@pytest.mark.mpi
+def test_sources_folded_into_the_dem_equal_the_couplers_pass(tmp_path, check):
+    """The momentum sources summed per cell in the drag fix's last half kick (fold_sources on, the
+    default; docs/coupling.md) against the coupler's own pass over the particles (off), on 2 ranks
+    with feedback on (particles crossing between the ranks' parts are left to the coupler). The
+    sources differ by round-off (1e-16 of Ksp |u|, tests/cpp/test_coupler.cpp); the flow solve
+    carries that through its solver tolerance, as between 1 and 2 ranks: the coupled pressure drop
+    and the particles' velocity errors agree to 1e-8 (relative). Every interval must be folded
+    with it on and none with it off (the comparison is empty otherwise)."""
+    sets = ("momentum_feedback=on", "n_particles=2000", "particle_diameter=4e-6")
+    on = run_case("channelParticles", tmp_path / "on", *sets, np=2)
+    off = run_case("channelParticles", tmp_path / "off", *sets, "fold_sources=off", np=2)
+    for key in ("coupled_pressure_drop_pa", "max_particle_velocity_error", "mean_particle_velocity_error"):
+        check(f"{key}, sources folded against the coupler's pass", off[key], on[key], 1e-8, rel=True)
+    check("intervals folded, fold_sources on", on["parameters"]["intervals"], on["folded_intervals"], 0)
+    check("intervals folded, fold_sources off", 0, off["folded_intervals"], 0)
+
+
+@pytest.mark.e2e
 @pytest.mark.validate
 @pytest.mark.parametrize("np", [1, pytest.param(2, marks=pytest.mark.mpi)])
 def test_fixed_cloud_raises_channel_pressure_drop_as_brinkman(tmp_path, check, np):

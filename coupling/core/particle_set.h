@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <vector>
 #include "auxiliary_points.h"
+#include "folded_sources.h"
 #include "particle_state.h"
 
 namespace Filtration {
@@ -118,6 +119,9 @@ public:
   virtual long remove(const std::vector<long> &tags) = 0;
   //- Scale the flow the drag relaxes towards by s (a ramp of a frozen flow); all ranks.
   virtual void setFlowScale(double s) = 0;
+  //- Ask the DEM to sum the next run's momentum sources into target in its last half kick
+  //  (core/folded_sources.h; null: stop). False where the DEM cannot (default).
+  virtual bool foldSources(FoldedSources *) { return false; }
 
 protected:
   // the bound arrays (contiguous per-particle blocks; null where the DEM has none)

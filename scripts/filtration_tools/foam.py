@@ -178,7 +178,8 @@ def coupling_times(log: str) -> dict[str, float]:
     feedback, the deposit field's rebuilds included), DEM and the deposit field [s], ns per particle
     per coupling, the solver's last ExecutionTime (the coupled run) [s], the flow solve's wall time
     [s], the time loop's wall time, the DEM state's writes in it (restart and particle dumps) and of
-    it the fluid's (less coupling, DEM and those writes) [s], and the
+    it the fluid's (less coupling, DEM and those writes) [s], the intervals whose momentum sources
+    the DEM summed on every rank (docs/coupling.md), and the
     coupling's bytes and messages to other ranks per interval (the largest rank's); {} without them."""
     m = re.search(r"coupling time: exchange\+feedback (\S+) s, DEM (\S+) s, (\S+) ns per particle per coupling"
                   r"(?:, deposit field (\S+) s)?", log)
@@ -189,6 +190,7 @@ def coupling_times(log: str) -> dict[str, float]:
     loop = re.search(r"^time loop: (\S+) s", log, re.M)
     writes = re.search(r"^writes: fields \S+ s, DEM state (\S+) s", log, re.M)
     dem_writes = float(writes.group(1)) if writes else 0.0
+    folded = re.search(r"^momentum sources folded into the DEM in (\d+) of \d+ intervals", log, re.M)
     volume = re.search(r"coupling exchange: (\S+) bytes, (\S+) messages per rank per interval \(largest rank\), "
                        r"(\d+) exchanges", log)
     return {"coupling_time_s": float(m.group(1)), "dem_time_s": float(m.group(2)),
@@ -199,6 +201,7 @@ def coupling_times(log: str) -> dict[str, float]:
             **({"time_loop_s": float(loop.group(1)), "dem_write_time_s": dem_writes,
                 "fluid_time_s": float(loop.group(1)) - float(m.group(1)) - float(m.group(2)) - dem_writes}
                if loop else {}),
+            **({"folded_intervals": int(folded.group(1))} if folded else {}),
             **({"coupling_bytes_per_interval": float(volume.group(1)),
                 "coupling_messages_per_interval": float(volume.group(2)),
                 "coupling_exchanges_per_interval": int(volume.group(3))} if volume else {})}

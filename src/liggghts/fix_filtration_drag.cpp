@@ -22,7 +22,7 @@ using namespace FixConst;
 
 FixFiltrationDrag::FixFiltrationDrag(LAMMPS *lmp, int narg, char **arg)
   : Fix(lmp, narg, arg), law(Filtration::DragLaw::stokes), mu(-1.0), rho_f(-1.0), coupled(false), fluidVelocity(NULL),
-    fluidImpulse(NULL), fluidForce(NULL), state(NULL), drag(NULL), nmax(0), maxRe(0.0)
+    fluidImpulse(NULL), fluidForce(NULL), couplingCell(NULL), state(NULL), drag(NULL), nmax(0), maxRe(0.0)
 {
   const char *usage = "fix filtration/drag law NAME mu MU rho_f RHO flow uniform UX UY UZ|coupled [buoyancy GX GY GZ] "
                       "[integrate yes|no]";
@@ -114,7 +114,7 @@ void FixFiltrationDrag::post_create()
   fluidImpulse = vectorProperty(Filtration::FLUID_IMPULSE_PROPERTY, 3, Filtration::FLUID_IMPULSE_UNSET_TEXT);
   fluidForce = vectorProperty(Filtration::FLUID_FORCE_PROPERTY, 3, "0");
   // [owner rank, cell] of the last sample; -1: never sampled (a particle new to the coupling)
-  vectorProperty(Filtration::COUPLING_CELL_PROPERTY, 2, "-1");
+  couplingCell = vectorProperty(Filtration::COUPLING_CELL_PROPERTY, 2, "-1");
 }
 
 int FixFiltrationDrag::setmask()

@@ -52,6 +52,7 @@
 #include <vector>
 #include "fix.h"
 #include "drag_laws.h"
+#include "folded_sources.h"
 #include "step_relaxation.h"
 #include "particle_state.h"
 
@@ -83,6 +84,10 @@ public:
   //- fix filtration/state is about to set local atom i at rest: its momentum is not the fluid's
   void beforeHold(int i);
   void post_run();
+  //- The coupling layer's request to fold the next run's momentum sources into its last half
+  //  kick (core/folded_sources.h), for that run only; null: none. Folded where the last half kick
+  //  is the Stokes kernel's (it sets target->done).
+  void foldSources(Filtration::FoldedSources *target) { fold = target; }
 
 private:
   Filtration::DragLaw law;
@@ -92,6 +97,7 @@ private:
   class FixPropertyAtom *fluidVelocity;
   class FixPropertyAtom *fluidImpulse;  // coupled: (drag + pressure force) impulse for the coupling layer
   class FixPropertyAtom *fluidForce;    // coupled: the coupling layer's pressure force
+  class FixPropertyAtom *couplingCell;  // coupled: [rank, cell] of the coupling's last sample
   class FixPropertyAtom *state;         // fix filtration/state's particle state, if defined
   double **drag;                        // force this fix added in the last half step, per local atom
   int nmax;
@@ -108,7 +114,9 @@ private:
   //  also moves the particles); without Integrates the drag force goes into f for nve/sphere
   template <bool Integrates, bool Initial> void halfStep();
   //- halfStep<true, Initial> for Stokes drag, coupled, all atoms, none held: the loop alone
-  enum class BalanceStep { enter, keep, leave };  // the run's first half kick, the others, its last
+  // the run's first half kick, the others, its last, its last folding the sources (foldSources)
+  enum class BalanceStep { enter, keep, leave, fold };
+  Filtration::FoldedSources *fold = nullptr;
   template <bool Initial, BalanceStep Step> void stokesHalfStep();
   //- impulse balance (integrate yes, coupled): within a run the impulse property holds
   //  P = J - m v + t F_b (t the run's time so far, F_b buoyancy) instead of J, the sum of

@@ -56,17 +56,21 @@ template <bool Integrates, bool Initial> void FixFiltrationDrag::halfStep()
   if (nlocal == 0) {
     maxRe = 0.0;
     inBalance = inBalance && !leaving;
+    if (leaving) fold = nullptr;
     return;
   }
   if (Integrates && coupled && !generalKernel && !reynoldsDependent && law != Filtration::DragLaw::none &&
       jumps.empty() && groupbit == 1 && !(state && (!contacts || contacts->heldOnRank() > 0))) {
     if (entering)
       stokesHalfStep<Initial, BalanceStep::enter>();
+    else if (leaving && fold)
+      stokesHalfStep<Initial, BalanceStep::fold>();
     else if (leaving)
       stokesHalfStep<Initial, BalanceStep::leave>();
     else
       stokesHalfStep<Initial, BalanceStep::keep>();
     inBalance = inBalance && !leaving;
+    if (leaving) fold = nullptr;
     return;
   }
   // the per-atom arrays as their contiguous blocks, not aliasing each other
@@ -154,6 +158,7 @@ template <bool Integrates, bool Initial> void FixFiltrationDrag::halfStep()
   }
   maxRe = rho_f / mu * std::sqrt(max_wd2);  // reduced over the ranks only when asked (compute_vector)
   if (leaving) leaveBalance();
+  if (leaving) fold = nullptr;  // not folded: the coupling layer takes every particle
 }
 
 // The half kick of halfStep<true, Initial> for the commonest step: Stokes drag, coupled, every
@@ -185,6 +190,16 @@ template <bool Initial, FixFiltrationDrag::BalanceStep Step> void FixFiltrationD
   // repeat (a cloud of one size computes one expm1 per half kick, not one per particle)
   double m_of = -1.0, d_of = -1.0, d3 = 0.0, inv_beta = 0.0, relaxed = 0.0;
   bool relaxed_fully = false;
+  // BalanceStep::fold: the sources of the particles sampled on this rank, summed per cell
+  // (core/folded_sources.h); the others are left to the coupling layer
+  const bool folding = Step == BalanceStep::fold;
+  const double *__restrict sampled = folding ? couplingCell->array_atom[0] : NULL;
+  double *__restrict cells = folding ? fold->cells.data() : NULL;
+  const long ncells = folding ? static_cast<long>(fold->cells.size() / 4) : 0;
+  const double rank = folding ? fold->rank : 0.0, beta_fold_per_d = folding ? fold->betaPerD : 0.0;
+  const double perInterval = folding ? fold->perInterval : 0.0;
+  double drag_sum[3] = {0.0, 0.0, 0.0};
+  if (folding) fold->rest.clear();
   for (int i = 0; i < nlocal; ++i) {
     const double m = rmass[i], d = 2.0 * radius[i];
     if (m != m_of || d != d_of) {
@@ -198,6 +213,9 @@ template <bool Initial, FixFiltrationDrag::BalanceStep Step> void FixFiltrationD
       relaxed = relaxed_fully ? 1.0 : -std::expm1(-hb / m);
     }
     double w2 = 0.0;
+    const long cell = folding ? static_cast<long>(sampled[2 * i + 1]) : -1;
+    double *__restrict into = folding && sampled[2 * i] == rank && cell >= 0 && cell < ncells ? cells + 4 * cell : NULL;
+    if (into) into[0] += beta_fold_per_d * d;
     for (int k = 0; k < 3; ++k) {
       const int ik = 3 * i + k;
       const double uf = scale * U[ik], vk = v[ik];
@@ -209,15 +227,28 @@ template <bool Initial, FixFiltrationDrag::BalanceStep Step> void FixFiltrationD
         J[ik] = impulseOrZero(J[ik]) - m * vk - h * f[ik];
       else if (Step == BalanceStep::leave)
         J[ik] = J[ik] - h * f[ik] + m * vn - t * Fb;  // back to the impulse
-      else if (f[ik] != 0.0)
+      else if (folding) {
+        const double Jk = J[ik] - h * f[ik] + m * vn - t * Fb;  // back to the impulse, and taken
+        if (into) {
+          const double D = Jk * perInterval;  // the interval's mean drag
+          into[1 + k] += beta_fold_per_d * d * U[ik] - D;
+          drag_sum[k] += D;
+        }
+        J[ik] = into ? 0.0 : Jk;
+      } else if (f[ik] != 0.0)
         J[ik] -= h * f[ik];
       v[ik] = vn;
       if (Initial) x[ik] += dt * vn;
     }
     max_wd2 = std::max(max_wd2, w2 * d * d);
     kickRotation(omega + 3 * i, torque + 3 * i, dtfrot / (radius[i] * radius[i] * m));
+    if (folding && !into) fold->rest.push_back(i);
   }
   maxRe = rho_f / mu * std::sqrt(max_wd2);
+  if (folding) {
+    for (int k = 0; k < 3; ++k) fold->drag[k] = drag_sum[k];
+    fold->done = true;
+  }
 }
 
 // Particles inserted since the balance was entered carry the property's default (unset): their
@@ -237,6 +268,7 @@ void FixFiltrationDrag::adoptNewParticles()
 void FixFiltrationDrag::post_run()
 {
   if (inBalance) leaveBalance();
+  fold = nullptr;  // a fold is asked for one run
 }
 
 // The balance back to the impulse, J = P + m v - t F_b, for the coupling layer.

@@ -2,6 +2,7 @@
 #ifndef FILTRATION_DEM_TEST_SUPPORT_H
 #define FILTRATION_DEM_TEST_SUPPORT_H
 
+#include <cstdio>
 #include <string>
 #include "cartesian_field.h"
 #include "coupler.h"
@@ -30,7 +31,9 @@ inline void coupledDrag(Filtration::DemHost &dem, double mu, double rho_f, doubl
   dem.command("fix drag all filtration/drag law stokes mu " + std::to_string(mu) + " rho_f " + std::to_string(rho_f) +
               " flow coupled" + (integrates ? " integrate yes" : ""));
   if (!integrates) dem.command("fix integrate all nve/sphere");
-  dem.command("timestep " + std::to_string(dt));
+  char step[32];
+  std::snprintf(step, sizeof step, "%.17g", dt);  // to_string's 6 decimals would round 1e-7 to 0
+  dem.command(std::string("timestep ") + step);
 }
 
 //- Fluid at rest with the linear pressure 2e5 Pa + G.x on the grid [lo, hi] of n cells, held

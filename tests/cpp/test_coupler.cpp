@@ -76,6 +76,69 @@ TEST(Coupler, UniformFlowRelaxationConservationAndRemoval) { relaxConserveAndRem
 // the drag fix integrates (integrate yes, every scene deck): its impulse balance
 TEST(Coupler, UniformFlowRelaxationConservationAndRemovalIntegrated) { relaxConserveAndRemove(true); }
 
+// The momentum sources the drag fix sums per cell in its last half kick (core/folded_sources.h)
+// against the coupler's own pass over the particles (fix_modify drag kernel general: no fold), in
+// a shear flow with two particle sizes still relaxing (dt = tau/2) and a particle created after an
+// exchange (never sampled: left to the coupler's pass). The velocities are the
+// same to the bit; the impulses differ by the balance's rounding, 1e-12 of m v (test_dem_host),
+// so F by 1e-12 of m v / T per particle, below 1e-12 of Ksp |u| in a cell.
+TEST(Coupler, SourcesFoldedIntoTheLastHalfKickEqualTheCouplersPass)
+{
+  const double mu = 0.05, rho_f = 850.0, rho_p = 2500.0, d = 1e-5;
+  const double tau = rho_p * d * d / (18 * mu), dt = 0.5 * tau;
+  const double umax = 0.01 + 5.0 * 1e-3;
+  auto flow = [](const Vec3 &x) { return Vec3{0.01 + 5.0 * x[1], 0.0, 0.002}; };
+  struct Run
+  {
+    DemHost dem{MPI_COMM_WORLD, {"-log", "none", "-screen", "none"}};
+    CartesianField fluid;
+    explicit Run(const CartesianField &f) : fluid(f) {}
+  };
+  const CartesianField grid({0, 0, 0}, {1e-3, 1e-3, 1e-3}, {8, 8, 8}, rho_f, flow, [](const Vec3 &) { return 0.0; });
+  Run folded(grid), plain(grid);
+  for (Run *r : {&folded, &plain}) {
+    FiltrationTest::openDeck(r->dem, "-1e-3", "2e-3");
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> pos(1e-4, 9e-4);
+    for (int i = 0; i < 30; ++i)
+      r->dem.command("create_atoms 1 single " + std::to_string(pos(rng)) + " " + std::to_string(pos(rng)) + " " +
+                     std::to_string(pos(rng)) + " units box");
+    r->dem.command("set type 1 diameter " + std::to_string(d) + " density " + std::to_string(rho_p));
+    r->dem.command("set atom 5*9 diameter " + std::to_string(1.6 * d));  // heavier: tau 2.6 dt
+    FiltrationTest::coupledDrag(r->dem, mu, rho_f, dt, true);
+  }
+  plain.dem.command("fix_modify drag kernel general");
+  Coupler foldedCoupler(folded.dem, folded.fluid, FiltrationTest::stokesCoupling(mu, 5));
+  Coupler plainCoupler(plain.dem, plain.fluid, FiltrationTest::stokesCoupling(mu, 5));
+  for (int interval = 0; interval < 4; ++interval) {
+    for (Coupler *c : {&foldedCoupler, &plainCoupler}) c->exchange();
+    if (interval == 2)  // not sampled in this interval: its impulse is dropped, in either pass
+      for (Run *r : {&folded, &plain}) r->dem.command("create_atoms 1 single 5e-4 5e-4 5e-4 units box");
+    for (Coupler *c : {&foldedCoupler, &plainCoupler}) {
+      c->advance();
+      c->feedback();
+    }
+    EXPECT_TRUE(foldedCoupler.sourcesFolded()) << "interval " << interval;
+    EXPECT_FALSE(plainCoupler.sourcesFolded());
+    double worst = 0.0;
+    for (long c = 0; c < grid.nCells(); ++c) {
+      const double K = plain.fluid.Ksp()[c];
+      EXPECT_NEAR(folded.fluid.Ksp()[c], K, 1e-14 * K) << "cell " << c;
+      for (int k = 0; k < 3; ++k) {
+        const double F = plain.fluid.F()[c][k], err = std::fabs(folded.fluid.F()[c][k] - F);
+        EXPECT_LE(err, 1e-12 * K * umax + 1e-14 * std::fabs(F)) << "cell " << c << " k " << k;
+        if (K > 0) worst = std::max(worst, err / (K * umax));
+      }
+    }
+    for (int k = 0; k < 3; ++k) {
+      const double D = plainCoupler.lastFluidForce()[k];
+      EXPECT_NEAR(foldedCoupler.lastFluidForce()[k], D, 1e-12 * 3 * M_PI * mu * 1.6 * d * umax * 31);
+    }
+    std::printf("  interval %d: folded sources against the coupler's pass, max |dF| / (Ksp |u|max) %.1e\n", interval,
+                worst);
+  }
+}
+
 // A particle of 4 cells in fluid held at rest by a body force against a linear pressure field:
 // auxiliary points give the pressure force -V grad p (paper and undisturbedStress alike), and the
 // particle settles at the Stokes velocity -V grad p / (3 pi mu d). A particle smaller than a cell

@@ -39,6 +39,8 @@ PARAMETERS = channel_flow.PARAMETERS + [
     Param("momentum_feedback", "auto", "", "particle drag back to the fluid", choices=("auto", "on", "off")),
     Param("interpolation", "cellGradient", "", "fluid velocity at the particles",
           choices=("cellPoint", "cellGradient", "cellQuadratic")),
+    Param("fold_sources", "on", "", "the drag fix sums the momentum sources per cell in the interval's last "
+          "half kick (off: the coupler's own pass over the particles; docs/coupling.md)", choices=("on", "off")),
     Param("quasi_steady", 0.0, "1", "solve the flow only while it still changes by more than this (relative "
           "pressure drop per interval) or when the particles' force on it changed; 0: every interval",
           lo=0.0, hi=1.0, hi_open=True),
@@ -122,6 +124,7 @@ def execute(e: Mapping[str, Any], out_dir: PathLike, launch: Launch) -> dict[str
                           "steadyTolerance": 0, "writeInterval": e["intervals"], "deck": f'"{deck}"',
                           "demStepsPerFluidStep": e["dem_steps"], "interpolation": e["interpolation"],
                           "momentumFeedback": e["momentum_feedback"], "quasiSteady": e["quasi_steady"],
+                          "foldSources": e["fold_sources"],
                           **particle_physics.coupling_parameters(e)})
     run_solver(case, launch, log="filtrationFoam.coupled")          # phase 2: coupled
     log = (case / "log.filtrationFoam.coupled").read_text()

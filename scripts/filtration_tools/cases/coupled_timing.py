@@ -65,6 +65,8 @@ COUPLED_TIMING_OUTPUTS = [
            "largest rank's)", TIMING_LINE),
     integer("coupling_exchanges_per_interval", "exchanges between ranks per interval (each an all-to-all of counts "
             "and the records)", TIMING_LINE),
+    integer("folded_intervals", "coupling intervals whose momentum sources the DEM summed per cell in its last "
+            "half kick on every rank (docs/coupling.md; the others: the coupler's own pass)", TIMING_LINE),
     cost("flow_time_s", "s", "wall time of the flow solve itself (the PIMPLE loop; master rank): what quasi_steady "
          "saves", TIMING_LINE),
     cost("time_loop_s", "s", "wall time of the coupled solver's time loop, its set-up excluded (master rank)",

@@ -116,6 +116,12 @@ Foam::couplingHook::couplingHook
             << exit(FatalIOError);
     }
     settings.releaseAtFluidVelocity = dict.getOrDefault<word>("releaseVelocity", "deck") == "fluid";
+    const word fold(dict.getOrDefault<word>("foldSources", "on"));
+    if (fold != "on" && fold != "off")
+    {
+        FatalIOErrorInFunction(dict) << "foldSources '" << fold << "' unknown; valid: on, off" << exit(FatalIOError);
+    }
+    settings.foldSources = fold == "on";
     report_ = dict.getOrDefault<wordList>("report", wordList());
     particleColumns_ = dict.getOrDefault<wordList>("particleColumns", wordList());
     if (!report_.empty()) results_ = dict.get<fileName>("results").expand();
@@ -286,6 +292,9 @@ Foam::couplingHook::~couplingHook()
         Info<< "coupling time: exchange+feedback " << couplingSeconds_ << " s, DEM " << demSeconds_
             << " s, " << 1e9*couplingSeconds_/max(particleCouplings_, 1.0) << " ns per particle per coupling"
             << ", deposit field " << coupler_->depositSeconds() << " s (in exchange+feedback)" << endl;
+        // docs/coupling.md: the DEM's last half kick summed the sources on every rank
+        Info<< "momentum sources folded into the DEM in " << foldedIntervals_ << " of " << intervals_
+            << " intervals" << endl;
         // the coupling's own messages between ranks (rank_exchange.h), the largest rank's, per interval
         const Filtration::ExchangeVolume& v = Filtration::exchangeVolume();
         const scalar perInterval = 1.0/max(scalar(intervals_), 1.0);
@@ -324,6 +333,7 @@ void Foam::couplingHook::beforeFluidStep()
     couplingSeconds_ += std::chrono::duration<double>((t1 - t0) + (t3 - t2)).count();
     demSeconds_ += std::chrono::duration<double>(t2 - t1).count();
     particleCouplings_ += returnReduce(scalar(dem_->nLocal()), sumOp<scalar>());
+    foldedIntervals_ += returnReduce(label(coupler_->sourcesFolded()), minOp<label>());
     ++intervals_;
     if (stopWhenSettled_)
     {

@@ -68,6 +68,7 @@ private:
     std::unique_ptr<Filtration::Coupler> coupler_;
     double couplingSeconds_ = 0, demSeconds_ = 0, particleCouplings_ = 0;   // timing
     long intervals_ = 0;                     // coupling intervals run
+    label foldedIntervals_ = 0;              // of them, those whose sources the DEM summed (all ranks)
     bool frozenFlow_ = false, stopWhenSettled_ = false, settled_ = false;
     long released_ = -1;                 // particles moving at the first interval
     wordList report_;
