@@ -18,7 +18,8 @@ fastest of its repeats, and each ratio is taken within this run):
              the flow solve's wall time (flow_time_s), the fluid time (fluid_time_s: the time
              loop less coupling, DEM and the DEM state's writes, each step's bookkeeping and the
              field writes included), and its pressure
-             drop's relative change (q 1e-6, 1e-5 and 1e-3 beside it, untargeted)
+             drop's relative change (q 1e-6, 1e-5 and 1e-3 beside it, untargeted); the pressure
+             iterations' ratio beside the times (the work, free of the machine's noise)
                                                                    target <= 0.25, 0.25, 1 %
 Prints a table and writes DIR/ratios.json.
 """
@@ -136,6 +137,10 @@ def main() -> None:
         target = q == 1e-4
         row(f"quasi_steady {q:g}: flow solve time ({quasi[1]['flow_solves']} of {quasi[1]['flow_intervals']} solved)",
             f"{ratio:.2f}x", "<= 0.25x" if target else "-", ratio <= 0.25 if target else None,
+            f"scripts/filtration run channelParticles --set quasi_steady={q:g} (Brinkman cloud)")
+        work = quasi[1]["pressure_iterations"] / every[1]["pressure_iterations"]
+        row(f"quasi_steady {q:g}: pressure iterations ({quasi[1]['pressure_iterations']} against "
+            f"{every[1]['pressure_iterations']})", f"{work:.2f}x", "-", None,
             f"scripts/filtration run channelParticles --set quasi_steady={q:g} (Brinkman cloud)")
         fluid = quasi[1]["fluid_time_s"] / every[1]["fluid_time_s"]
         row(f"quasi_steady {q:g}: fluid time (time loop less coupling, DEM, DEM writes)", f"{fluid:.2f}x",

@@ -81,6 +81,8 @@ OUTPUTS = [
     *COUPLED_TIMING_OUTPUTS,
     integer("flow_solves", "coupling intervals in which the flow was solved", "quasi_steady > 0"),
     integer("flow_intervals", "coupling intervals of the coupled run", "quasi_steady > 0"),
+    integer("pressure_iterations", "the pressure solver's iterations in the coupled run (the sum of its "
+            "'Solving for p' lines): the flow's work, free of the machine's noise"),
     number("coupled_pressure_drop_pa", "Pa", "pressure drop at the end of the coupled run"),
     listing("coupled_pressure_drop_series", "-", "[time s, pressure drop Pa] rows of every step of the coupled "
             "run"),
@@ -134,6 +136,7 @@ def execute(e: Mapping[str, Any], out_dir: PathLike, launch: Launch) -> dict[str
     solves = re.search(r"quasi-steady flow: solved in (\d+) of (\d+) intervals", log)
     if solves:
         times["flow_solves"], times["flow_intervals"] = int(solves.group(1)), int(solves.group(2))
+    times["pressure_iterations"] = sum(int(n) for n in re.findall(r"Solving for p,.*No Iterations (\d+)", log))
     coupled_dp = read_pressure_drop(case)
     single = faxen_outputs(case, clean_time, e, channel_out["pressure_drop_pa"]) if e["release_y"] >= 0 else {}
     return {**channel_out, **particle_outputs(case / "particles.dump", e), **single, "coupling_plan": plan, **times,
