@@ -121,28 +121,32 @@ def main() -> None:
             f"scripts/filtration run fibreCell --set resolution={resolution}")
 
     # the flow solve's own time, and the fluid's time in the time loop (the solve and each step's
-    # bookkeeping; the solver's set-up before the loop, which quasi-steady flow does not change, apart)
-    def brinkman(name: str, q: float) -> tuple[float, dict[str, Any]]:
-        """The fastest of the repeats of the Brinkman cloud at quasi_steady q: (flow_time_s, results)."""
-        def once(k: int) -> tuple[float, dict[str, Any]]:
-            res = run_scene("channelParticles", out / f"brinkman-{name}-{k}", BRINKMAN + [f"quasi_steady={q}"])
-            return res["flow_time_s"], res
-        return fastest(args.repeats, once)
-
-    every = brinkman("every", 0.0)
-    for q in (1e-6, 1e-5, 1e-4, 1e-3):
-        quasi = brinkman(f"quasi-{q:g}", q)
-        ratio = quasi[0] / every[0]
-        change = abs(quasi[1]["coupled_pressure_drop_pa"] / every[1]["coupled_pressure_drop_pa"] - 1)
+    # bookkeeping; the solver's set-up before the loop, which quasi-steady flow does not change, apart).
+    # Every interval's solve and the quasi-steady ones run in turn in each repeat, so that a slow
+    # spell of the machine falls on all of them; the range of the repeats' own ratios beside.
+    quasis = (1e-6, 1e-5, 1e-4, 1e-3)
+    brinkman: dict[float, list[dict[str, Any]]] = {q: [] for q in (0.0, *quasis)}
+    for k in range(args.repeats):
+        for q, runs_q in brinkman.items():
+            name = "every" if q == 0.0 else f"quasi-{q:g}"
+            runs_q.append(run_scene("channelParticles", out / f"brinkman-{name}-{k}",
+                                    BRINKMAN + [f"quasi_steady={q}"]))
+    every = min(brinkman[0.0], key=lambda r: r["flow_time_s"])
+    for q in quasis:
+        quasi = min(brinkman[q], key=lambda r: r["flow_time_s"])
+        ratio = quasi["flow_time_s"] / every["flow_time_s"]
+        each = [a["flow_time_s"] / b["flow_time_s"] for a, b in zip(brinkman[q], brinkman[0.0])]
+        change = abs(quasi["coupled_pressure_drop_pa"] / every["coupled_pressure_drop_pa"] - 1)
         target = q == 1e-4
-        row(f"quasi_steady {q:g}: flow solve time ({quasi[1]['flow_solves']} of {quasi[1]['flow_intervals']} solved)",
-            f"{ratio:.2f}x", "<= 0.25x" if target else "-", ratio <= 0.25 if target else None,
+        row(f"quasi_steady {q:g}: flow solve time ({quasi['flow_solves']} of {quasi['flow_intervals']} solved)",
+            f"{ratio:.2f}x ({min(each):.2f}-{max(each):.2f}x in turn)", "<= 0.25x" if target else "-",
+            ratio <= 0.25 if target else None,
             f"scripts/filtration run channelParticles --set quasi_steady={q:g} (Brinkman cloud)")
-        work = quasi[1]["pressure_iterations"] / every[1]["pressure_iterations"]
-        row(f"quasi_steady {q:g}: pressure iterations ({quasi[1]['pressure_iterations']} against "
-            f"{every[1]['pressure_iterations']})", f"{work:.2f}x", "-", None,
+        work = quasi["pressure_iterations"] / every["pressure_iterations"]
+        row(f"quasi_steady {q:g}: pressure iterations ({quasi['pressure_iterations']} against "
+            f"{every['pressure_iterations']})", f"{work:.2f}x", "-", None,
             f"scripts/filtration run channelParticles --set quasi_steady={q:g} (Brinkman cloud)")
-        fluid = quasi[1]["fluid_time_s"] / every[1]["fluid_time_s"]
+        fluid = quasi["fluid_time_s"] / every["fluid_time_s"]
         row(f"quasi_steady {q:g}: fluid time (time loop less coupling, DEM, DEM writes)", f"{fluid:.2f}x",
             "<= 0.25x" if target else "-", fluid <= 0.25 if target else None,
             f"scripts/filtration run channelParticles --set quasi_steady={q:g} (Brinkman cloud)")
