@@ -215,7 +215,8 @@ template <bool Initial, FixFiltrationDrag::BalanceStep Step> void FixFiltrationD
     double w2 = 0.0;
     const long cell = folding ? static_cast<long>(sampled[2 * i + 1]) : -1;
     double *__restrict into = folding && sampled[2 * i] == rank && cell >= 0 && cell < ncells ? cells + 4 * cell : NULL;
-    if (into) into[0] += beta_fold_per_d * d;
+    const double beta_fold = into ? beta_fold_per_d * d : 0.0;
+    if (into) into[0] += beta_fold;
     for (int k = 0; k < 3; ++k) {
       const int ik = 3 * i + k;
       const double uf = scale * U[ik], vk = v[ik];
@@ -225,13 +226,11 @@ template <bool Initial, FixFiltrationDrag::BalanceStep Step> void FixFiltrationD
       w2 += (uf - vk) * (uf - vk);
       if (Step == BalanceStep::enter)
         J[ik] = impulseOrZero(J[ik]) - m * vk - h * f[ik];
-      else if (Step == BalanceStep::leave)
-        J[ik] = J[ik] - h * f[ik] + m * vn - t * Fb;  // back to the impulse
-      else if (folding) {
-        const double Jk = J[ik] - h * f[ik] + m * vn - t * Fb;  // back to the impulse, and taken
-        if (into) {
-          const double D = Jk * perInterval;  // the interval's mean drag
-          into[1 + k] += beta_fold_per_d * d * U[ik] - D;
+      else if (Step == BalanceStep::leave || folding) {
+        const double Jk = J[ik] - h * f[ik] + m * vn - t * Fb;  // back to the impulse
+        if (into) {                                             // folded: the cell's source, taken
+          const double D = Jk * perInterval;                    // the interval's mean drag
+          into[1 + k] += beta_fold * U[ik] - D;
           drag_sum[k] += D;
         }
         J[ik] = into ? 0.0 : Jk;
