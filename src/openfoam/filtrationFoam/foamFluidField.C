@@ -205,15 +205,22 @@ void Foam::foamFluidField::walkAndSample(WalkSample* points, int n, bool withStr
     }
     const volVectorField* stress = withStress ? &computedStress() : nullptr;
     const label nCells = mesh_.nCells();
+    if (cellFacesStart_.empty()) packWalkPlanes();
+    // most points stay in their box cell, away from walls, with a linear reconstruction: that
+    // test and gradientVelocity's first line inline here (the same arithmetic)
+    const vectorField& C = mesh_.C();
+    const tensorField& G = gradU_().primitiveField();
+    const bool linear = hessU_.empty();
     for (int j = 0; j < n; ++j)
     {
         WalkSample& s = points[j];
         point pt(toPoint(s.x));
-        const long c = walkFrom(pt, (s.cell >= 0 && s.cell < nCells) ? label(s.cell) : -1, false);
+        const label hint = (s.cell >= 0 && s.cell < nCells) ? label(s.cell) : -1;
+        const long c = hint >= 0 && inBox(hint, pt) ? hint : walkFrom(pt, hint, false);
         s.cell = c;
         if (c < 0) continue;
         s.size = cellSize_[c];
-        const vector u = gradientVelocity(label(c), pt);
+        const vector u = linear && wallFace_[c] < 0 ? U_[c] + ((pt - C[c]) & G[c]) : gradientVelocity(label(c), pt);
         s.u = {u.x(), u.y(), u.z()};
         if (withStress)
         {

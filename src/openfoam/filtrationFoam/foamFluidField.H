@@ -121,6 +121,17 @@ private:
     // owner per face (36 B a cell face: 220 B a hex cell).
     mutable List<FixedList<scalar, 4>> cellPlanes_;
     mutable labelList cellFacesStart_, cellFaces_;
+    // Per cell whose faces all lie on coordinate planes (a blockMesh or snappyHexMesh box, split
+    // faces included): its box (lo, hi) from the same plane offsets, so the inside test is six
+    // compares on 48 B, with the plane test's result exactly (n = +-e_k exactly: n . x - d is
+    // x_k - d). Any other cell: an empty box, and the plane test.
+    mutable List<FixedList<scalar, 6>> cellBoxes_;
+    bool inBox(label c, const point& pt) const
+    {
+        const scalar* B = cellBoxes_[c].cdata();
+        return pt.x() >= B[0] && pt.y() >= B[1] && pt.z() >= B[2] && pt.x() <= B[3] && pt.y() <= B[4]
+            && pt.z() <= B[5];
+    }
     void packWalkPlanes() const;
 
     //- cellGradient's velocity at pt in cell (the wall-layer and cellQuadratic parts included)

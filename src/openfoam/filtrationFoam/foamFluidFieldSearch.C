@@ -130,6 +130,29 @@ void Foam::foamFluidField::packWalkPlanes() const
             cellPlanes_[j++] = FixedList<scalar, 4>({n.x(), n.y(), n.z(), n & Cf[f]});
         }
     }
+    // a box where every outward normal is +-e_k: inside x_k <= d for +e_k, x_k >= -d for -e_k
+    cellBoxes_.setSize(mesh_.nCells());
+    forAll(cells, c)
+    {
+        FixedList<scalar, 6> box({-VGREAT, -VGREAT, -VGREAT, VGREAT, VGREAT, VGREAT});
+        for (label i = cellFacesStart_[c]; i < cellFacesStart_[c + 1]; ++i)
+        {
+            const FixedList<scalar, 4>& P = cellPlanes_[i];
+            label axis = -1;
+            for (direction d = 0; d < vector::nComponents; ++d)
+            {
+                if (mag(P[d]) == 1) axis = d;
+            }
+            if (axis < 0)
+            {
+                box = FixedList<scalar, 6>({VGREAT, VGREAT, VGREAT, -VGREAT, -VGREAT, -VGREAT});   // empty
+                break;
+            }
+            if (P[axis] > 0) box[3 + axis] = min(box[3 + axis], P[3]);
+            else box[axis] = max(box[axis], -P[3]);
+        }
+        cellBoxes_[c] = box;
+    }
 }
 
 long Foam::foamFluidField::walkFrom(point& pt, label c, bool acrossCyclics) const
@@ -146,6 +169,7 @@ long Foam::foamFluidField::walkFrom(point& pt, label c, bool acrossCyclics) cons
     const FixedList<scalar, 4>* planes = cellPlanes_.cdata();
     for (int step = 0; c >= 0 && step < maxWalk_; ++step)
     {
+        if (inBox(c, pt)) return c;
         label exitAt = -1;
         scalar furthest = 0;                         // beyond no face: inside the cell
         for (label k = start[c]; k < start[c + 1]; ++k)
