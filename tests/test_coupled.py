@@ -33,6 +33,21 @@ def test_coupling_interval_mismatch_is_named(tmp_path):
 
 
 @pytest.mark.e2e
+@pytest.mark.parametrize("key, value", [("steadyFlow", 1.5), ("steadyFlowMaxSteps", 0)])
+def test_steady_flow_settings_out_of_range_are_named(tmp_path, key, value):
+    run_case("channelParticles", tmp_path / "run", "intervals=1")
+    case = tmp_path / "run" / "case"
+    if key == "steadyFlow":  # couplingProperties reads it from the parameters file
+        foam.set_parameters(case, {"steadyFlow": value})
+    else:
+        props = case / "constant" / "couplingProperties"
+        props.write_text(props.read_text().replace("    quasiSteady", f"    {key} {value};\n    quasiSteady", 1))
+    with pytest.raises(RunFailed) as err:
+        foam.run_app(case, "filtrationFoam", Launch(), log="filtrationFoam.bad")
+    assert key in str(err.value), str(err.value)[:400]
+
+
+@pytest.mark.e2e
 @pytest.mark.mpi
 @pytest.mark.validate
 def test_particles_follow_solved_channel_flow_on_two_ranks(tmp_path, check):
@@ -118,6 +133,34 @@ def test_quasi_steady_flow_reaches_brinkman_with_fewer_solves(tmp_path, check):
     print(f"flow solved in {res['flow_solves']} of {res['flow_intervals']} intervals")
     assert res["flow_intervals"] == settings["intervals"]
     assert res["flow_solves"] < res["flow_intervals"], "quasi-steady skipped no solve"
+
+
+@pytest.mark.e2e
+@pytest.mark.validate
+def test_steady_flow_follows_the_sources_at_once_on_a_fine_mesh(tmp_path, check):
+    """The coupled flow's lag (README, the porous solver): one relaxed step an interval is a pseudo
+    time step of about h^2/(0.06 nu), so on 10 x 100 cells the fixed cloud's flow would take
+    hundreds of intervals to reach Brinkman's. With steady_flow 1e-6 each solved interval is
+    iterated to its steady flow: every interval's pressure drop, the first included, must be
+    Brinkman's (the reference and 2.5 % tolerance of the every-interval test), every interval
+    steady within its pseudo-step limit, and the one-step run on the same mesh must still lag
+    (its first interval below Brinkman's by more than that tolerance: what the option is for)."""
+    settings, volume = brinkman_cloud(20000, 2.5)
+    sets = [*(f"{k}={v}" for k, v in settings.items() if k != "intervals"), "intervals=10", "cells_along=10",
+            "cells=100"]
+    res = run_case("channelParticles", tmp_path / "steady", *sets, "steady_flow=1e-6")
+    mu, U = res["parameters"]["mu"], res["parameters"]["U"]
+    beta = 3 * math.pi * mu * settings["particle_diameter"]
+    dp_ref, kH = references.brinkman_slot(mu, U, 1.0e-3, 1.0e-3, res["particles_in_domain"] * beta / volume)
+    series = [row[1] for row in res["coupled_pressure_drop_series"]]
+    check(f"steady-flow Brinkman dp, first interval [Pa], kH {kH:.2f}", dp_ref, series[0], 0.025 * dp_ref)
+    check("steady-flow Brinkman dp, last interval [Pa]", dp_ref, series[-1], 0.025 * dp_ref)
+    check("intervals not steady within steadyFlowMaxSteps", 0, res["flow_unsteady_intervals"], 0)
+    print(f"{res['flow_pseudo_steps']} pseudo steps in {len(series)} intervals")
+    lagging = run_case("channelParticles", tmp_path / "step", *sets)
+    first = lagging["coupled_pressure_drop_series"][0][1]
+    print(f"one step an interval: first interval {first:.4g} Pa against Brinkman's {dp_ref:.4g} Pa")
+    assert first < 0.975 * dp_ref, "the one-step flow no longer lags: the README's limit is gone"
 
 
 @pytest.mark.e2e

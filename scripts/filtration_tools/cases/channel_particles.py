@@ -44,6 +44,9 @@ PARAMETERS = channel_flow.PARAMETERS + [
     Param("quasi_steady", 0.0, "1", "solve the flow only while it still changes by more than this (relative "
           "pressure drop per interval) or when the particles' force on it changed; 0: every interval",
           lo=0.0, hi=1.0, hi_open=True),
+    Param("steady_flow", 0.0, "1", "iterate each solved interval to its steady flow until the pressure drop, "
+          "flow rate and step change move by under this (Anderson-accelerated pseudo steps; 0: one relaxed "
+          "step an interval, which lags the sources on fine meshes, README)", lo=0.0, hi=1.0, hi_open=True),
     Param("release_y", -1.0, "1", "release every particle at this height (fraction of H) on the "
           "mid-line x = L/2, z = depth/2 instead of at random in the band; -1: random", lo=-1.0, hi=1.0),
     # the channel walls: reflection by default (the profile check), the fibre model or capture on request
@@ -81,6 +84,9 @@ OUTPUTS = [
     *COUPLED_TIMING_OUTPUTS,
     integer("flow_solves", "coupling intervals in which the flow was solved", "quasi_steady > 0"),
     integer("flow_intervals", "coupling intervals of the coupled run", "quasi_steady > 0"),
+    integer("flow_pseudo_steps", "pseudo steps of the solved intervals' steady iterations", "steady_flow > 0"),
+    integer("flow_unsteady_intervals", "solved intervals not steady within steadyFlowMaxSteps pseudo steps",
+            "steady_flow > 0"),
     integer("pressure_iterations", "the pressure solver's iterations in the coupled run (the sum of its "
             "'Solving for p' lines): the flow's work, free of the machine's noise"),
     number("coupled_pressure_drop_pa", "Pa", "pressure drop at the end of the coupled run"),
@@ -126,7 +132,7 @@ def execute(e: Mapping[str, Any], out_dir: PathLike, launch: Launch) -> dict[str
                           "steadyTolerance": 0, "writeInterval": e["intervals"], "deck": f'"{deck}"',
                           "demStepsPerFluidStep": e["dem_steps"], "interpolation": e["interpolation"],
                           "momentumFeedback": e["momentum_feedback"], "quasiSteady": e["quasi_steady"],
-                          "foldSources": e["fold_sources"],
+                          "steadyFlow": e["steady_flow"], "foldSources": e["fold_sources"],
                           **particle_physics.coupling_parameters(e)})
     run_solver(case, launch, log="filtrationFoam.coupled")          # phase 2: coupled
     log = (case / "log.filtrationFoam.coupled").read_text()
@@ -136,6 +142,9 @@ def execute(e: Mapping[str, Any], out_dir: PathLike, launch: Launch) -> dict[str
     solves = re.search(r"quasi-steady flow: solved in (\d+) of (\d+) intervals", log)
     if solves:
         times["flow_solves"], times["flow_intervals"] = int(solves.group(1)), int(solves.group(2))
+    steady = re.search(r"steady intervals: (\d+) pseudo steps in \d+ solved intervals.*?, (\d+) not steady", log)
+    if steady:
+        times["flow_pseudo_steps"], times["flow_unsteady_intervals"] = int(steady.group(1)), int(steady.group(2))
     times["pressure_iterations"] = sum(int(n) for n in re.findall(r"Solving for p,.*No Iterations (\d+)", log))
     coupled_dp = read_pressure_drop(case)
     single = faxen_outputs(case, clean_time, e, channel_out["pressure_drop_pa"]) if e["release_y"] >= 0 else {}

@@ -102,6 +102,23 @@ Foam::couplingHook::couplingHook
         FatalIOErrorInFunction(dict) << "quasiSteady = " << quasiSteady_ << " must lie in [0, 1) (0: solve the "
             << "flow every interval)" << exit(FatalIOError);
     }
+    steadyFlow_ = dict.getOrDefault<scalar>("steadyFlow", 0);
+    if (!(steadyFlow_ >= 0 && steadyFlow_ < 1))
+    {
+        FatalIOErrorInFunction(dict) << "steadyFlow = " << steadyFlow_ << " must lie in [0, 1) (0: one step "
+            << "an interval)" << exit(FatalIOError);
+    }
+    steadyFlowMaxSteps_ = dict.getOrDefault<label>("steadyFlowMaxSteps", 500);
+    if (steadyFlowMaxSteps_ < 1)
+    {
+        FatalIOErrorInFunction(dict) << "steadyFlowMaxSteps = " << steadyFlowMaxSteps_ << " must be >= 1"
+            << exit(FatalIOError);
+    }
+    if (steadyFlow_ > 0 && frozenFlow_)
+    {
+        FatalIOErrorInFunction(dict) << "steadyFlow " << steadyFlow_ << " with flow frozen: a frozen flow is "
+            << "not solved" << exit(FatalIOError);
+    }
     stopWhenSettled_ = dict.getOrDefault<bool>("stopWhenSettled", false);
     // a frozen creeping flow raised step by step (coupler.h): the deposits' blow-off
     settings.rampEvery = dict.getOrDefault<label>("rampEvery", 0);

@@ -87,6 +87,9 @@ private:
     bool sourcesChanged_ = true;         // deposits rebuilt since the last solve
     vector forceAtSolve_ = Zero;        // the particles' force on the fluid at the last solve
     label flowSolves_ = 0, flowSkips_ = 0;
+    // steadyFlow: a solved interval is iterated to its steady flow (pseudo steps, no time passing)
+    scalar steadyFlow_ = 0;
+    label steadyFlowMaxSteps_ = 500;
 
 public:
     couplingHook
@@ -115,6 +118,13 @@ public:
     //  than q (relative), or when the deposits changed, or when the particles' total force on the
     //  fluid moved by more than q of itself since the last solve (collective: the same on all ranks)
     bool solveFlow();
+
+    //- steadyFlow tolerance t > 0: each solved interval's flow is iterated (pseudo steps within
+    //  the interval, Anderson-accelerated as a steady solve) until the pressure drop, the flow
+    //  rate and the step's change move by under t (the creeping flow's instant response to its
+    //  sources); 0: one relaxed step an interval, whose pseudo time step shrinks as h^2 (README)
+    scalar steadyFlow() const { return steadyFlow_; }
+    label steadyFlowMaxSteps() const { return steadyFlowMaxSteps_; }
 
     //- After the step: whether the flow was solved and the pressure drop's relative change
     void afterFluidStep(bool solved, scalar dpChange);

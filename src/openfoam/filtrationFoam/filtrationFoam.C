@@ -16,7 +16,8 @@ Description
     The inlet-outlet pressure drop is written every time step (pressureDrop).
 
     Configuration: constant/filtrationProperties (darcy, optional immersedSolid, flowDriver, pressureDrop,
-    optional steadyTolerance and steadyAcceleration: a steady solve Anderson-accelerated), constant/couplingProperties (coupling), constant/transportProperties
+    optional steadyTolerance and steadyAcceleration: a steady solve Anderson-accelerated), constant/couplingProperties (coupling;
+    optional steadyFlow: each solved interval iterated to its steady flow by the same accelerated steps), constant/transportProperties
     (nu, rho), constant/turbulenceProperties (simulationType laminar).
 \*---------------------------------------------------------------------------*/
 
@@ -54,7 +55,10 @@ int main(int argc, char *argv[])
     const scalar steadyTolerance = filtrationProperties.getOrDefault<scalar>("steadyTolerance", 0);
     // Anderson acceleration of a steady solve (a coupled run's sources change: not there)
     steadyAcceleration acceleration(mesh, filtrationProperties.subOrEmptyDict("steadyAcceleration"), nu.value());
-    const bool accelerate = acceleration.active() && steadyTolerance > 0 && !coupling.active();
+    // a coupled run with steadyFlow iterates each solved interval to its steady flow, accelerated
+    const scalar intervalTolerance = coupling.steadyFlow();
+    const bool accelerate =
+        acceleration.active() && ((steadyTolerance > 0 && !coupling.active()) || intervalTolerance > 0);
     const bool consistentStep = accelerate ? acceleration.consistent() : pimple.consistent();
     Info<< "steadyAcceleration " << (accelerate ? acceleration.typeName() : word("none")) << nl;
 
@@ -66,7 +70,7 @@ int main(int argc, char *argv[])
     // from the coupling and the time loop's bookkeeping: what quasi-steady flow saves
     double flowSeconds = 0;
     double fieldWriteSeconds = 0, demWriteSeconds = 0;   // the written times: fields, the DEM's state
-    label flowSolves = 0;
+    label flowSolves = 0, pseudoSteps = 0, unconverged = 0;
     // wall time of the time loop (the set-up before it excluded): less the coupling's and the
     // DEM's, the fluid's share of the run, flow solve and each step's bookkeeping (writes, dp)
     const auto loopStart = std::chrono::steady_clock::now();
@@ -88,21 +92,57 @@ int main(int argc, char *argv[])
         // one-way coupling through a steady flow: the flow is not solved again (frozen); quasi-
         // steady: only when its sources changed (couplingHook::solveFlow)
         const bool solveFlow = coupling.solveFlow();
+        const bool iterated = solveFlow && intervalTolerance > 0;   // to the interval's steady flow
         const auto solveStart = std::chrono::steady_clock::now();
-        if (accelerate) acceleration.beginStep(U, p, phi, driver.gradP());
-        while (solveFlow && pimple.loop())
+        if (iterated && accelerate) acceleration.restart();         // new sources: a new map
+        scalar dpIt = dpOld, UsIt = UsOld;   // the last interval's: one step can be steady already
+        for (label step = 0; solveFlow; ++step)
         {
-            #include "UEqn.H"
-
-            while (pimple.correct())
+            // a pseudo step of the iteration: no time passes, the last step's flow is the old one
+            if (step > 0)
             {
-                #include "pEqn.H"
+                U.oldTime() = U;
+                phi.oldTime() = phi;
             }
-
-            if (pimple.turbCorr())
+            if (accelerate) acceleration.beginStep(U, p, phi, driver.gradP());
+            while (pimple.loop())
             {
-                laminarTransport.correct();
-                turbulence->correct();
+                #include "UEqn.H"
+
+                while (pimple.correct())
+                {
+                    #include "pEqn.H"
+                }
+
+                if (pimple.turbCorr())
+                {
+                    laminarTransport.correct();
+                    turbulence->correct();
+                }
+            }
+            if (!iterated) break;
+            // as the steady solve's step below: measure, drive, accelerate; steady when the
+            // pressure drop, flow rate and the step's change move by under the tolerance
+            const scalar dpI = dp.measure(p, U, driver, rho), UsI = dp.superficialVelocity();
+            driver.endStep(U, p, phi);
+            if (accelerate)
+            {
+                scalar gradP = driver.gradP();
+                acceleration.endStep(U, p, phi, gradP);
+                driver.setGradP(gradP);
+            }
+            ++pseudoSteps;
+            const bool steadyInterval =
+                mag(dpI - dpIt) <= intervalTolerance*mag(dpI)
+             && mag(UsI - UsIt) <= intervalTolerance*mag(UsI)
+             && (!accelerate || acceleration.residual() <= intervalTolerance);
+            dpIt = dpI;
+            UsIt = UsI;
+            if (steadyInterval) break;
+            if (step + 1 == coupling.steadyFlowMaxSteps())
+            {
+                ++unconverged;
+                break;
             }
         }
 
@@ -119,8 +159,8 @@ int main(int argc, char *argv[])
         Info<< "pressureDrop = " << dpNew << " Pa, superficial velocity = " << UsNew << " m/s" << endl;
 
         coupling.afterFluidStep(solveFlow, mag(dpNew - dpOld)/max(mag(dpNew), VSMALL));
-        if (evaluate) driver.endStep(U, p, phi);
-        if (accelerate)
+        if (evaluate && !iterated) driver.endStep(U, p, phi);
+        if (accelerate && !iterated && solveFlow)
         {
             scalar gradP = driver.gradP();
             acceleration.endStep(U, p, phi, gradP);
@@ -163,6 +203,12 @@ int main(int argc, char *argv[])
         runTime.printExecutionTime(Info);
     }
 
+    if (intervalTolerance > 0)
+    {
+        Info<< "steady intervals: " << pseudoSteps << " pseudo steps in " << flowSolves << " solved intervals"
+            << " (steadyFlow " << intervalTolerance << "), " << unconverged << " not steady in "
+            << coupling.steadyFlowMaxSteps() << " steps" << nl;
+    }
     Info<< "flow solve time: " << flowSeconds << " s in " << flowSolves << " solved steps" << nl
         << "time loop: " << std::chrono::duration<double>(std::chrono::steady_clock::now() - loopStart).count()
         << " s" << nl

@@ -46,7 +46,7 @@ Foam::scalar Foam::pressureDrop::patchAverage(const volScalarField& p, label pat
     return gSum(p.boundaryField()[patchi]*magSf)/gSum(magSf);
 }
 
-Foam::scalar Foam::pressureDrop::update
+Foam::scalar Foam::pressureDrop::measure
 (
     const volScalarField& p,
     const volVectorField& U,
@@ -58,6 +58,18 @@ Foam::scalar Foam::pressureDrop::update
     if (inlet_ >= 0) dpKinematic += patchAverage(p, inlet_) - patchAverage(p, outlet_);
     value_ = rho.value()*dpKinematic;
     superficialVelocity_ = driver.superficialVelocity(U);
+    return value_;
+}
+
+Foam::scalar Foam::pressureDrop::update
+(
+    const volScalarField& p,
+    const volVectorField& U,
+    const flowDriver& driver,
+    const dimensionedScalar& rho
+)
+{
+    measure(p, U, driver, rho);
     return repeat();
 }
 

@@ -47,6 +47,10 @@ public:
     scalar update(const volScalarField& p, const volVectorField& U, const flowDriver& driver,
                   const dimensionedScalar& rho);
 
+    //- update's values without writing them (a pseudo step within an interval, steadyFlow)
+    scalar measure(const volScalarField& p, const volVectorField& U, const flowDriver& driver,
+                   const dimensionedScalar& rho);
+
     //- The flow did not change since the last update (not solved): write its line again at this
     //  time, nothing evaluated (no reductions over the ranks); returns dp [Pa]
     scalar repeat();

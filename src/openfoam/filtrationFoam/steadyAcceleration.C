@@ -124,6 +124,13 @@ void Foam::steadyAcceleration::clear()
     bestResidual_ = GREAT;
 }
 
+void Foam::steadyAcceleration::restart()
+{
+    clear();
+    fPrev_.clear();
+    gPrev_.clear();
+}
+
 void Foam::steadyAcceleration::beginStep
 (
     const volVectorField& U, const volScalarField& p, const surfaceScalarField& phi, scalar gradP

@@ -37,8 +37,9 @@ Description
         none       the plain iteration
         anderson   depth m (`depth`, default 20); `consistent` (yes), `pRelaxation` (0.7)
 
-    Used only for a steady solve (steadyTolerance > 0, coupling none); a coupled run's flow
-    changes with its sources and is iterated as fvSolution says.
+    Used for a steady solve (steadyTolerance > 0, coupling none) and, with couplingProperties'
+    steadyFlow > 0, for each solved coupling interval (restarted there: its sources changed);
+    else a coupled run's flow takes one step an interval as fvSolution says.
 
     Example (constant/filtrationProperties):
     \verbatim
@@ -108,6 +109,9 @@ public:
 
     //- Weighted norm of the last step's change, relative to the rms of U and p
     scalar residual() const { return residual_; }
+
+    //- Forget the history (a new map: a coupled interval's new sources); weights kept
+    void restart();
 
     //- Before a step: remember x_k
     void beginStep(const volVectorField& U, const volScalarField& p, const surfaceScalarField& phi,
