@@ -53,7 +53,8 @@ int main(int argc, char *argv[])
 
     // Optional: end the run when the pressure drop changes by less than this per step (relative)
     const scalar steadyTolerance = filtrationProperties.getOrDefault<scalar>("steadyTolerance", 0);
-    // Anderson acceleration of a steady solve (a coupled run's sources change: not there)
+    // Anderson acceleration of a steady solve, and of each solved interval of a coupled run with
+    // steadyFlow (restarted there: the sources changed); a coupled run without it takes one step
     steadyAcceleration acceleration(mesh, filtrationProperties.subOrEmptyDict("steadyAcceleration"), nu.value());
     // a coupled run with steadyFlow iterates each solved interval to its steady flow, accelerated
     const scalar intervalTolerance = coupling.steadyFlow();
