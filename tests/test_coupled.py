@@ -92,6 +92,14 @@ def test_sources_folded_into_the_dem_equal_the_couplers_pass(tmp_path, check):
     check("intervals folded, fold_sources off", 0, off["folded_intervals"], 0)
 
 
+def brinkman_reference(res, settings, volume):
+    """The exact Brinkman slot flow's pressure drop for the run's fixed cloud (references.brinkman_slot:
+    drag density n beta / V, beta = 3 pi mu d): (dp [Pa], kH)."""
+    mu, U = res["parameters"]["mu"], res["parameters"]["U"]
+    beta = 3 * math.pi * mu * settings["particle_diameter"]
+    return references.brinkman_slot(mu, U, 1.0e-3, 1.0e-3, res["particles_in_domain"] * beta / volume)
+
+
 @pytest.mark.e2e
 @pytest.mark.validate
 @pytest.mark.parametrize("np", [1, pytest.param(2, marks=pytest.mark.mpi)])
@@ -102,10 +110,8 @@ def test_fixed_cloud_raises_channel_pressure_drop_as_brinkman(tmp_path, check, n
     plus 3 x the 1/sqrt(N) = 0.7 % scatter of a random cloud's drag density."""
     settings, volume = brinkman_cloud(20000, 2.5)
     res = run_case("channelParticles", tmp_path / "run", *(f"{k}={v}" for k, v in settings.items()), np=np)
-    mu, U = res["parameters"]["mu"], res["parameters"]["U"]
     n = res["particles_in_domain"]
-    beta = 3 * math.pi * mu * settings["particle_diameter"]
-    dp_ref, kH = references.brinkman_slot(mu, U, 1.0e-3, 1.0e-3, n * beta / volume)
+    dp_ref, kH = brinkman_reference(res, settings, volume)
     dp = res["coupled_pressure_drop_pa"]
     check(f"Brinkman channel dp [Pa], kH {kH:.2f}, {np} rank(s)", dp_ref, dp, 0.025 * dp_ref)
     check("particles accounted for", settings["n_particles"], n, 0)
@@ -125,9 +131,7 @@ def test_quasi_steady_flow_reaches_brinkman_with_fewer_solves(tmp_path, check):
     settings, volume = brinkman_cloud(20000, 2.5)
     res = run_case("channelParticles", tmp_path / "run", *(f"{k}={v}" for k, v in settings.items()),
                    "quasi_steady=1e-6")
-    mu, U = res["parameters"]["mu"], res["parameters"]["U"]
-    beta = 3 * math.pi * mu * settings["particle_diameter"]
-    dp_ref, kH = references.brinkman_slot(mu, U, 1.0e-3, 1.0e-3, res["particles_in_domain"] * beta / volume)
+    dp_ref, kH = brinkman_reference(res, settings, volume)
     check(f"quasi-steady Brinkman channel dp [Pa], kH {kH:.2f}", dp_ref, res["coupled_pressure_drop_pa"],
           0.025 * dp_ref)
     print(f"flow solved in {res['flow_solves']} of {res['flow_intervals']} intervals")
@@ -149,12 +153,11 @@ def test_steady_flow_follows_the_sources_at_once_on_a_fine_mesh(tmp_path, check)
     sets = [*(f"{k}={v}" for k, v in settings.items() if k != "intervals"), "intervals=10", "cells_along=10",
             "cells=100"]
     res = run_case("channelParticles", tmp_path / "steady", *sets, "steady_flow=1e-6")
-    mu, U = res["parameters"]["mu"], res["parameters"]["U"]
-    beta = 3 * math.pi * mu * settings["particle_diameter"]
-    dp_ref, kH = references.brinkman_slot(mu, U, 1.0e-3, 1.0e-3, res["particles_in_domain"] * beta / volume)
+    dp_ref, kH = brinkman_reference(res, settings, volume)
     series = [row[1] for row in res["coupled_pressure_drop_series"]]
     check(f"steady-flow Brinkman dp, first interval [Pa], kH {kH:.2f}", dp_ref, series[0], 0.025 * dp_ref)
-    check("steady-flow Brinkman dp, last interval [Pa]", dp_ref, series[-1], 0.025 * dp_ref)
+    worst = max(series, key=lambda dp: abs(dp - dp_ref))
+    check(f"steady-flow Brinkman dp, worst of the {len(series)} intervals [Pa]", dp_ref, worst, 0.025 * dp_ref)
     check("intervals not steady within steadyFlowMaxSteps", 0, res["flow_unsteady_intervals"], 0)
     print(f"{res['flow_pseudo_steps']} pseudo steps in {len(series)} intervals")
     lagging = run_case("channelParticles", tmp_path / "step", *sets)

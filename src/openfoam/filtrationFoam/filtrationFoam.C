@@ -62,6 +62,21 @@ int main(int argc, char *argv[])
         acceleration.active() && ((steadyTolerance > 0 && !coupling.active()) || intervalTolerance > 0);
     const bool consistentStep = accelerate ? acceleration.consistent() : pimple.consistent();
     Info<< "steadyAcceleration " << (accelerate ? acceleration.typeName() : word("none")) << nl;
+    // after a step (the fields hold G(x_k)): the accelerated x_{k+1}, g_p included
+    auto accelerateStep = [&]()
+    {
+        scalar gradP = driver.gradP();
+        acceleration.endStep(U, p, phi, gradP);
+        driver.setGradP(gradP);
+    };
+    // steady to tolerance t: pressure drop and flow rate moved by under t since the last step and,
+    // accelerated, the step's own change (relative rms) as small, since consecutive accelerated
+    // pressure drops can agree before the flow has converged
+    auto steadyWithin = [&](scalar t, scalar dpNow, scalar dpLast, scalar UsNow, scalar UsLast)
+    {
+        return mag(dpNow - dpLast) <= t*mag(dpNow) && mag(UsNow - UsLast) <= t*mag(UsNow)
+            && (!accelerate || acceleration.residual() <= t);
+    };
 
     Info<< "\nStarting time loop\n" << endl;
 
@@ -122,21 +137,12 @@ int main(int argc, char *argv[])
                 }
             }
             if (!iterated) break;
-            // as the steady solve's step below: measure, drive, accelerate; steady when the
-            // pressure drop, flow rate and the step's change move by under the tolerance
+            // as the steady solve's step below: measure, drive, accelerate, test
             const scalar dpI = dp.measure(p, U, driver, rho), UsI = dp.superficialVelocity();
             driver.endStep(U, p, phi);
-            if (accelerate)
-            {
-                scalar gradP = driver.gradP();
-                acceleration.endStep(U, p, phi, gradP);
-                driver.setGradP(gradP);
-            }
+            if (accelerate) accelerateStep();
             ++pseudoSteps;
-            const bool steadyInterval =
-                mag(dpI - dpIt) <= intervalTolerance*mag(dpI)
-             && mag(UsI - UsIt) <= intervalTolerance*mag(UsI)
-             && (!accelerate || acceleration.residual() <= intervalTolerance);
+            const bool steadyInterval = steadyWithin(intervalTolerance, dpI, dpIt, UsI, UsIt);
             dpIt = dpI;
             UsIt = UsI;
             if (steadyInterval) break;
@@ -163,21 +169,15 @@ int main(int argc, char *argv[])
         if (evaluate && !iterated) driver.endStep(U, p, phi);
         if (accelerate && !iterated && solveFlow)
         {
-            scalar gradP = driver.gradP();
-            acceleration.endStep(U, p, phi, gradP);
-            driver.setGradP(gradP);
+            accelerateStep();
             Info<< "steadyAcceleration: step change " << acceleration.residual() << nl;
         }
-        // accelerated, consecutive pressure drops can agree before the flow has converged: the
-        // plain step's change of U and p (relative rms) must be as small too
         const bool steady =
             solveFlow
          && steadyTolerance > 0
          && runTime.timeIndex() > 2
          && mag(dpNew) + mag(UsNew) > 0
-         && mag(dpNew - dpOld) <= steadyTolerance*mag(dpNew)
-         && mag(UsNew - UsOld) <= steadyTolerance*mag(UsNew)
-         && (!accelerate || acceleration.residual() <= steadyTolerance);
+         && steadyWithin(steadyTolerance, dpNew, dpOld, UsNew, UsOld);
         dpOld = dpNew;
         UsOld = UsNew;
         const auto writeStart = std::chrono::steady_clock::now();
